@@ -592,7 +592,10 @@ int lw_output_run(lw_command_fn cmd, const lw_case *c, const lw_cli_options *o, 
         return st;
     }
     fsync_dir(g_parent);
-    g_phase = PHASE_DONE;
+    /* PHASE_COMMIT holds until the old set is gone: the signals are blocked in this thread
+     * only, so another thread (a worker, OpenBLAS's) may take one now, and its handler must
+     * not _exit while the old set is half removed (that left a staging-named folder with part
+     * of the previous outputs). */
     g_n_created = 0;
     if (old_root[0] && remove_old_set(old_root, &old) != 0 && note && note_size) {
         /* something not in the old manifest appeared during the run: keep it */
@@ -604,6 +607,7 @@ int lw_output_run(lw_command_fn cmd, const lw_case *c, const lw_cli_options *o, 
                  "the previous outputs held files added during the run; they were kept in '%s'",
                  old_root);
     }
+    g_phase = PHASE_DONE;
     list_free(&old);
     restore_signals(&saved);
     return LW_OK;
