@@ -29,7 +29,7 @@ cerf_dep = dependency('libcerf')
 
 # Every module's headers are visible to the others; the layering is kept by what links what.
 lw_inc = include_directories('src/core', 'src/fem', 'src/eigen', 'src/mooring', 'src/motion',
-  'src/wavefield', 'src/case', 'src/cli', 'src/meshio', 'src/terminal', 'src/downtime')
+  'src/wavefield', 'src/case', 'src/cli', 'src/meshio', 'src/terminal', 'src/downtime', 'src/interop')
 # build-time generation of embedded data files (src/downtime/embed_text.py)
 python3 = find_program('python3')
 
