@@ -28,6 +28,7 @@ void lw_case_defaults(lw_case *c)
     c->environment.drag_coefficient = 1.0;
     c->design.duration_h = 3.0;
     c->design.safety_factor = 2.0;
+    c->output.wamit_ulen = 1.0;
     c->sea_state.direction_deg = -90.0;
     c->sea_state.components = 40;
     c->sea_state.direction_bins = 1;
@@ -137,6 +138,26 @@ int lw_case_validate(const lw_case *c, const lw_case_locator *loc, lw_error *err
         RANGE("body.roll_inertia", c->body.roll_inertia, 0.0, 1.0e15, 1, "kg m^2");
         RANGE("body.length", c->body.length, 0.0, 1.0e5, 1, "m");
     }
+    /* the exports of issue 18: section.length is the 3D length of a case without a body */
+    if (c->section.has_length) {
+        RANGE("section.length", c->section.length, 0.0, 1.0e5, 1, "m");
+        if (c->has_body && c->section.length != c->body.length)
+            return lw_fail(err, LW_EINVAL,
+                           "%s: key 'section.length' = %g m differs from body.length = %g m: "
+                           "give one length of the structure (section.length is for cases "
+                           "without a body)",
+                           lw_case_where(loc, "section.length", where, sizeof where),
+                           c->section.length, c->body.length);
+    }
+    RANGE("output.wamit_ulen", c->output.wamit_ulen, 0.0, 1.0e5, 1, "m");
+    for (const char *q = c->output.wamit_prefix; *q; ++q)
+        if (*q == '/' || (unsigned char)*q < 0x21 || (unsigned char)*q > 0x7e ||
+            c->output.wamit_prefix[0] == '.')
+            return lw_fail(err, LW_EINVAL,
+                           "%s: key 'output.wamit' must be a plain file name (printable, no "
+                           "'/', no spaces, not starting with '.'): it names PREFIX.1, .3, .hst "
+                           "in the output folder",
+                           lw_case_where(loc, "output.wamit", where, sizeof where));
     RANGE("damping.roll_fraction", c->roll_damping_fraction, 0.0, 1.0, 0, "of critical");
     LW_TRY(validate_damping(c, loc, err));
     RANGE("drift.low_frequency_damping", c->drift.low_frequency_damping, 0.0, 1.0, 1,

@@ -50,6 +50,9 @@ typedef struct lw_case {
         double breadth;     /* m */
         double draft;       /* m */
         char mesh_file[1024];
+        int has_length;     /* section.length given */
+        double length;      /* section.length, m: the structure's length for the 3D exports
+                               of a case without a body */
     } section;
     double rotation_x, rotation_z; /* (x_c, z_c), m */
 
@@ -149,6 +152,14 @@ typedef struct lw_case {
 
     char measured_file[1024]; /* compare: user's measured RAO/K_t CSV, "" = none */
     int flume_configuration;  /* compare: 1, 2, 3 for the seed's C1, C2, C3; 0 = not a flume case */
+
+    /* other tools' formats (issue 18, src/interop): output.netcdf, output.wamit (a file
+     * prefix, "" = none), output.wamit_ulen (WAMIT's length scale ULEN, m, default 1) */
+    struct {
+        int netcdf;
+        char wamit_prefix[256];
+        double wamit_ulen;
+    } output;
 } lw_case;
 
 /* The built-in default case: the seed's flume pontoon in configuration C2 with the

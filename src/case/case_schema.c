@@ -24,6 +24,7 @@ static const cyaml_schema_field_t section_fields[] = {
     CYAML_FIELD_FLOAT_PTR("breadth", OPT, raw_section, breadth),
     CYAML_FIELD_FLOAT_PTR("draft", OPT, raw_section, draft),
     CYAML_FIELD_STRING_PTR("file", OPT, raw_section, file, 1, 1000),
+    CYAML_FIELD_FLOAT_PTR("length", OPT, raw_section, length),
     CYAML_FIELD_END};
 
 static const cyaml_schema_value_t float_entry = {CYAML_VALUE_FLOAT(CYAML_FLAG_DEFAULT, double)};
@@ -261,6 +262,12 @@ static const cyaml_schema_field_t downtime_fields[] = {
     CYAML_FIELD_MAPPING_PTR("loads", OPT, raw_downtime, loads, dt_loads_fields),
     CYAML_FIELD_END};
 
+static const cyaml_schema_field_t output_fields[] = {
+    CYAML_FIELD_BOOL_PTR("netcdf", OPT, raw_output, netcdf),
+    CYAML_FIELD_STRING_PTR("wamit", OPT, raw_output, wamit, 1, 200),
+    CYAML_FIELD_FLOAT_PTR("wamit_ulen", OPT, raw_output, wamit_ulen),
+    CYAML_FIELD_END};
+
 static const cyaml_schema_field_t case_fields[] = {
     CYAML_FIELD_MAPPING_PTR("water", CYAML_FLAG_POINTER, raw_case, water, water_fields),
     CYAML_FIELD_MAPPING_PTR("section", OPT, raw_case, section, section_fields),
@@ -286,6 +293,7 @@ static const cyaml_schema_field_t case_fields[] = {
     CYAML_FIELD_MAPPING_PTR("design", OPT, raw_case, design, design_fields),
     CYAML_FIELD_MAPPING_PTR("climate", OPT, raw_case, climate, climate_fields),
     CYAML_FIELD_MAPPING_PTR("downtime", OPT, raw_case, downtime, downtime_fields),
+    CYAML_FIELD_MAPPING_PTR("output", OPT, raw_case, output, output_fields),
     CYAML_FIELD_END};
 
 const cyaml_schema_value_t lw_raw_case_schema = {

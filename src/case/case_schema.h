@@ -11,7 +11,7 @@ typedef struct raw_point { double x, z; } raw_point;
 typedef struct raw_point_opt { double *x, *z; } raw_point_opt;
 
 typedef struct raw_water { double depth; double *density, *gravity; } raw_water;
-typedef struct raw_section { char *shape; double *breadth, *draft; char *file; } raw_section;
+typedef struct raw_section { char *shape; double *breadth, *draft; char *file; double *length; } raw_section;
 typedef struct raw_frequencies {
     double *hz; unsigned hz_count;
     double *from_hz, *to_hz; long *count;
@@ -101,6 +101,8 @@ typedef struct raw_downtime {
 } raw_downtime;
 typedef struct raw_map { double x_min, x_max, y_min, y_max; long nx, ny; } raw_map;
 typedef struct raw_compare { char *measured; char *configuration; } raw_compare;
+/* other tools' formats (issue 18) */
+typedef struct raw_output { bool *netcdf; char *wamit; double *wamit_ulen; } raw_output;
 
 typedef struct raw_case {
     raw_water *water;
@@ -127,6 +129,7 @@ typedef struct raw_case {
     raw_design *design;
     raw_climate *climate;
     raw_downtime *downtime;
+    raw_output *output;
 } raw_case;
 
 extern const cyaml_schema_value_t lw_raw_case_schema;

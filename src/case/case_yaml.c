@@ -1458,6 +1458,17 @@ static int convert(const raw_case *raw, lw_case *c, const lw_case_locator *loc, 
     if (raw->compare && raw->compare->measured) {
         beside_case_file(loc, raw->compare->measured, c->measured_file, sizeof c->measured_file);
     }
+    if (raw->section && raw->section->length) {
+        c->section.has_length = 1;
+        c->section.length = *raw->section->length;
+    }
+    if (raw->output) {
+        c->output.netcdf = raw->output->netcdf && *raw->output->netcdf;
+        if (raw->output->wamit)
+            snprintf(c->output.wamit_prefix, sizeof c->output.wamit_prefix, "%s",
+                     raw->output->wamit);
+        c->output.wamit_ulen = opt(raw->output->wamit_ulen, c->output.wamit_ulen);
+    }
     return LW_OK;
 }
 
