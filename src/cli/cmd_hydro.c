@@ -8,6 +8,7 @@
 #include "commands.h"
 #include "csv.h"
 #include "health.h"
+#include "interop_cli.h"
 #include "lw_alloc.h"
 #include "plots.h"
 #include "summary.h"
@@ -212,6 +213,7 @@ int lw_cmd_hydro(const lw_case *c, const lw_cli_options *o, lw_error *err)
     lw_analysis *a = NULL;
     lw_hydro_point *p = NULL;
     LW_TRY(lw_output_dir_prepare(o->out_dir, err));
+    LW_TRY(lw_interop_check_request(c, o, err));
     LW_TRY(lw_hydro_compute(c, c->n_frequencies, &a, &p, err));
     int st = lw_write_coefficients(o->out_dir, p, c->n_frequencies, lw_analysis_breadth(a),
                                    c->water.gravity, err);
@@ -220,6 +222,8 @@ int lw_cmd_hydro(const lw_case *c, const lw_cli_options *o, lw_error *err)
         print_health(p, c->n_frequencies);
         printf("wrote %s/coefficients.csv and summary.md\n", LW_SHOWN_DIR(o));
     }
+    if (st == LW_OK)
+        st = lw_interop_write_hydro(c, o, a, p, c->n_frequencies, err);
     if (st == LW_OK) {
         lw_summary own, *s = o->summary;
         if (!s) {

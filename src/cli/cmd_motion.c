@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "csv.h"
 #include "drift_cli.h"
+#include "interop_cli.h"
 #include "lw_alloc.h"
 #include "mooring.h"
 #include "mooring_output.h"
@@ -813,9 +814,12 @@ static int summary_finish(const lw_cli_options *o, lw_summary *s, int st, lw_err
 int lw_cmd_motion(const lw_case *c, const lw_cli_options *o, lw_error *err)
 {
     LW_TRY(lw_output_dir_prepare(o->out_dir, err));
+    LW_TRY(lw_interop_check_request(c, o, err));
     lw_motion_run r;
     LW_TRY(lw_motion_run_compute(c, 1, &r, err));
     int st = lw_motion_run_write(&r, o->out_dir, err);
+    if (st == LW_OK)
+        st = lw_interop_write_motion(c, o, &r, 0, err);
     if (st == LW_OK)
         lw_motion_run_print_warnings(&r, 0); /* not hidden by -q */
     if (st == LW_OK && !o->quiet) {
@@ -845,7 +849,9 @@ int lw_cmd_run(const lw_case *c, const lw_cli_options *o, lw_error *err)
     lw_summary_init(&summary, "run", c);
     lw_cli_options ro = *o;
     ro.summary = &summary;
-    int st = run_all(c, &ro, err);
+    int st = lw_interop_check_request(c, o, err);
+    if (st == LW_OK)
+        st = run_all(c, &ro, err);
     if (st == LW_OK)
         st = lw_summary_write(&summary, o->out_dir, err);
     lw_summary_free(&summary);
@@ -876,6 +882,8 @@ static int run_all(const lw_case *c, const lw_cli_options *o, lw_error *err)
                                            c->water.gravity, err);
             if (st == LW_OK)
                 st = lw_motion_run_write(&r, o->out_dir, err);
+            if (st == LW_OK)
+                st = lw_interop_write_motion(c, o, &r, 1, err);
             if (st == LW_OK) /* not hidden by -q; the mooring step below prints static
                                 tensions over the breaking load itself */
                 lw_motion_run_print_warnings(&r, c->n_lines > 0);

@@ -13,6 +13,8 @@ typedef struct lw_cli_options {
     const char *out_dir_shown; /* the folder the user named (-o), for messages; may be NULL */
     const char *measured;    /* compare: --measured FILE */
     int quiet;               /* no tables on stdout */
+    int netcdf;              /* --netcdf: coefficients.nc / rao.nc (issue 18) */
+    const char *wamit;       /* --wamit PREFIX: PREFIX.1, .3, .hst (NULL = none) */
     /* run: one summary.md for all its analyses (NULL: each command writes its own) */
     struct lw_summary *summary;
 } lw_cli_options;

@@ -27,11 +27,14 @@ typedef struct command {
 } command;
 
 static const char hydro_help[] =
-    "usage: leeward hydro CASE.yaml -o DIR\n"
+    "usage: leeward hydro CASE.yaml -o DIR [--netcdf] [--wamit PREFIX]\n"
     "\n"
     "Hydrodynamic coefficients of a 2D section per frequency (per unit length, e^{-i omega t}):\n"
     "added mass mu_kj, radiation damping lambda_kj, wave exciting forces F_j, fixed-body R and T.\n"
     "Writes DIR/coefficients.csv and prints a short table.\n"
+    "--netcdf (or output: {netcdf: true}): also DIR/coefficients.nc in Capytaine's layout;\n"
+    "--wamit PREFIX (or output: {wamit: PREFIX}): DIR/PREFIX.1, PREFIX.3 in WAMIT's format for\n"
+    "the 3D body of section.length (m) or body.length, output: {wamit_ulen: 1 m} (docs/interop.md).\n"
     "\n"
     "Case keys (units, defaults):\n"
     "  water: {depth: m (required), density: 1000 kg/m^3, gravity: 9.81 m/s^2}\n"
@@ -64,7 +67,7 @@ static const char mooring_help[] =
     "  then reach the bed is refused.\n";
 
 static const char motion_help[] =
-    "usage: leeward motion CASE.yaml -o DIR\n"
+    "usage: leeward motion CASE.yaml -o DIR [--netcdf] [--wamit PREFIX]\n"
     "\n"
     "Equations of motion of the moored section: RAOs, moored K_r and K_t, line tensions,\n"
     "coupled natural frequencies; with a sea_state, response spectra and significant values.\n"
@@ -73,6 +76,7 @@ static const char motion_help[] =
     "offset equilibrium and DIR/line_loads.csv (design tensions against breaking_load);\n"
     "DIR/summary.md; with gnuplot the plots rao_sway/heave/roll.png, kt_kr_frequency.png,\n"
     "kt_kr_period.png, tension_rao.png, response_spectra.png.\n"
+    "--netcdf: also DIR/rao.nc (Capytaine's layout); --wamit PREFIX: PREFIX.1, .3, .hst.\n"
     "\n"
     "Case keys (besides those of 'hydro' and 'mooring'):\n"
     "  body: {mass: kg, centre_of_gravity: {x: m, z: m}, roll_inertia: kg m^2 (about the CoG),\n"
@@ -179,7 +183,7 @@ static const char downtime_help[] =
     "                     fender_rated_reaction: N}}\n";
 
 static const char run_help[] =
-    "usage: leeward run [CASE.yaml] [-o DIR]\n"
+    "usage: leeward run [CASE.yaml] [-o DIR] [--netcdf] [--wamit PREFIX]\n"
     "\n"
     "Runs every analysis the case asks for: mooring (when it has mooring lines), hydro\n"
     "(when it has a section and frequencies), motion (when it also has a body), statistics\n"
@@ -214,7 +218,8 @@ static void usage(FILE *fp)
     for (int i = 0; i < N_COMMANDS; ++i)
         fprintf(fp, "  %-10s %s\n", commands[i].name, commands[i].summary);
     fprintf(fp, "\nOptions: -o DIR (output folder, created if missing), -q (no tables),\n"
-                "--measured FILE.csv (compare). Conventions: e^{-i omega t}, x in the wave\n"
+                "--measured FILE.csv (compare), --netcdf, --wamit PREFIX (hydro, motion, run:\n"
+                "Capytaine-layout NetCDF, WAMIT .1/.3/.hst; docs/interop.md). Conventions: e^{-i omega t}, x in the wave\n"
                 "direction, z up, SI units. Exit codes: 0 ok, 2 usage, 3 invalid input,\n"
                 "4 physically impossible set-up, 5 file error, 6 numerical failure,\n"
                 "7 out of memory, 8 not supported, 129/130/143 hung up (SIGHUP), interrupted\n"
@@ -418,6 +423,23 @@ int main(int argc, char **argv)
             o.measured = argv[++i];
         } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) {
             o.quiet = 1;
+        } else if (!strcmp(a, "--netcdf") || !strcmp(a, "--wamit")) {
+            /* issue 18's exports: of the commands that compute the section's coefficients */
+            if (strcmp(cmd->name, "hydro") && strcmp(cmd->name, "motion") &&
+                strcmp(cmd->name, "run")) {
+                fprintf(stderr, "leeward %s: %s applies to hydro, motion and run only\n",
+                        cmd->name, a);
+                return 2;
+            }
+            if (!strcmp(a, "--netcdf")) {
+                o.netcdf = 1;
+            } else if (i + 1 >= argc || argv[i + 1][0] == '-') {
+                fprintf(stderr, "leeward %s: --wamit needs a file prefix (PREFIX.1, .3, .hst "
+                                "are written in the output folder)\n", cmd->name);
+                return 2;
+            } else {
+                o.wamit = argv[++i];
+            }
         } else if (a[0] == '-' && a[1]) {
             fprintf(stderr, "leeward %s: unknown option '", cmd->name);
             put_escaped(stderr, a);
