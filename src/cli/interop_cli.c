@@ -36,6 +36,13 @@ int lw_interop_check_request(const lw_case *c, const lw_cli_options *o, lw_error
                        o->netcdf ? "--netcdf" : c->source,
                        o->netcdf ? "--netcdf" : "output.netcdf from the case");
     const char *prefix = wamit_prefix(c, o);
+    int has_section = c->section.shape == LW_SHAPE_RECTANGLE || c->section.shape == LW_SHAPE_MESH;
+    if ((wants_netcdf(c, o) || prefix) && (!has_section || c->n_frequencies <= 0))
+        return lw_fail(err, LW_EINVAL,
+                       "%s: %s export the section's hydrodynamics: the case needs a section and "
+                       "frequencies (nothing else is exported)",
+                       c->source, wants_netcdf(c, o) && prefix ? "NetCDF and WAMIT"
+                                  : prefix ? "the WAMIT files" : "the NetCDF files");
     if (prefix) {
         LW_TRY(lw_wamit_check_prefix(prefix, err));
         if (!(structure_length(c) > 0))

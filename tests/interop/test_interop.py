@@ -325,6 +325,31 @@ def main():
         check_wamit_coefficients(rows, out, "pontoon", "hydro")
         check("hydro writes no .hst (no body)", not os.path.exists(os.path.join(out, "pontoon.hst")))
 
+    # 1b. the same pontoon from the committed Gmsh mesh: the contour comes from the mesh's
+    # body edges (their orientation is the mesh's), straight here, so the Froude-Krylov force
+    # equals the rectangle's closed form as well
+    if HAVE_NETCDF:
+        gmsh_case = os.path.join(work, "gmsh.yaml")
+        with open(gmsh_case, "w") as f:
+            f.write(HYDRO_CASE.replace(
+                f"shape: rectangle, breadth: {B}, draft: {T}",
+                "shape: mesh, file: " + os.path.join(os.path.abspath(SOURCE), "mesh",
+                                                      "flume_pontoon.msh")))
+        out = os.path.join(work, "gmsh")
+        p = run(["hydro", gmsh_case, "-o", out, "-q", "--netcdf"])
+        check("hydro (Gmsh mesh) --netcdf exits 0", p.returncode == 0, p.stderr)
+        if p.returncode == 0:
+            ds = xr.open_dataset(os.path.join(out, "coefficients.nc"))
+            fk = merge_complex(ds["Froude_Krylov_force"])[:, 0, :]
+            check("Gmsh: the chord note", "leeward_note" in ds["Froude_Krylov_force"].attrs)
+            for i, k in enumerate(ds["wavenumber"].values):
+                exact = froude_krylov(float(k))
+                scale = max(abs(v) for v in exact)
+                for j in range(3):
+                    close(f"Gmsh: Froude-Krylov[{i}] {LABEL[j]}", fk[i, j], SIGN[j] * exact[j],
+                          rel=1e-9, scale=scale)
+            ds.close()
+
     # 2. motion with output.netcdf / output.wamit from the case
     if HAVE_NETCDF:
         out = os.path.join(work, "motion")
@@ -365,6 +390,14 @@ def main():
     p = run(["motion", both, "-o", out], expect_ok=False)
     check("section.length != body.length refused (exit 3, at the key)",
           p.returncode == 3 and "section.length" in p.stderr and "both.yaml:2:" in p.stderr,
+          p.stderr)
+    wave = os.path.join(work, "nosection.yaml")
+    with open(wave, "w") as f:
+        f.write(f"water: {{depth: {DEPTH}}}\nmooring:\n" + MOTION_CASE.split("mooring:\n")[1]
+                .split("output:")[0])
+    p = run(["run", wave, "-o", out, "--netcdf", "--wamit", "x"], expect_ok=False)
+    check("run --netcdf --wamit without a section refused (exit 3)",
+          p.returncode == 3 and "needs a section" in p.stderr and not os.path.exists(out),
           p.stderr)
     ulen = os.path.join(work, "ulen.yaml")
     with open(ulen, "w") as f:
