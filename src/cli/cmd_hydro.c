@@ -231,6 +231,7 @@ int lw_cmd_hydro(const lw_case *c, const lw_cli_options *o, lw_error *err)
             s = &own;
         }
         summarise_hydro(p, c->n_frequencies, o->out_dir, s);
+        lw_interop_list_files(c, o, s);
         if (s == &own) {
             st = lw_summary_write(s, o->out_dir, err);
             lw_summary_free(s);

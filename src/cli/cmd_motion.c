@@ -832,6 +832,7 @@ int lw_cmd_motion(const lw_case *c, const lw_cli_options *o, lw_error *err)
         lw_summary own, *s = summary_start(c, o, "motion", &own);
         lw_motion_run_summarise(&r, s);
         lw_motion_run_list_files(&r, o->out_dir, s);
+        lw_interop_list_files(c, o, s);
         lw_motion_run_plots(&r, "motion", o->out_dir, s);
         st = summary_finish(o, s, st, err);
     }
@@ -906,6 +907,7 @@ static int run_all(const lw_case *c, const lw_cli_options *o, lw_error *err)
                 lw_summary_file(o->summary, o->out_dir, "coefficients.csv");
                 lw_motion_run_summarise(&r, o->summary);
                 lw_motion_run_list_files(&r, o->out_dir, o->summary);
+                lw_interop_list_files(c, o, o->summary);
                 lw_motion_run_plots(&r, "run", o->out_dir, o->summary);
             }
             lw_motion_run_free(&r);

@@ -7,6 +7,7 @@
 
 #include "interop.h"
 #include "lw_alloc.h"
+#include "summary.h"
 
 static int wants_netcdf(const lw_case *c, const lw_cli_options *o)
 {
@@ -127,4 +128,19 @@ int lw_interop_write_motion(const lw_case *c, const lw_cli_options *o, const lw_
                nc ? (with_coefficients ? "coefficients.nc, rao.nc" : "rao.nc") : "",
                nc && prefix ? ", " : "", prefix ? prefix : "", prefix ? ".1, .3, .hst" : "");
     return LW_OK;
+}
+
+void lw_interop_list_files(const lw_case *c, const lw_cli_options *o, lw_summary *s)
+{
+    lw_summary_file(s, o->out_dir, "coefficients.nc");
+    lw_summary_file(s, o->out_dir, "rao.nc");
+    const char *prefix = wamit_prefix(c, o);
+    if (!prefix)
+        return;
+    static const char *const ext[3] = {".1", ".3", ".hst"};
+    for (int q = 0; q < 3; ++q) {
+        char name[300];
+        snprintf(name, sizeof name, "%s%s", prefix, ext[q]);
+        lw_summary_file(s, o->out_dir, name);
+    }
 }

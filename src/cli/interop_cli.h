@@ -20,4 +20,8 @@ int lw_interop_write_hydro(const lw_case *c, const lw_cli_options *o, const lw_a
 int lw_interop_write_motion(const lw_case *c, const lw_cli_options *o, const lw_motion_run *r,
                             int with_coefficients, lw_error *err);
 
+/* List the export files that exist in DIR under summary.md's "Files written". */
+struct lw_summary;
+void lw_interop_list_files(const lw_case *c, const lw_cli_options *o, struct lw_summary *s);
+
 #endif

@@ -324,6 +324,11 @@ def main():
             check_coefficients_nc(out, xr, "hydro")
         check_wamit_coefficients(rows, out, "pontoon", "hydro")
         check("hydro writes no .hst (no body)", not os.path.exists(os.path.join(out, "pontoon.hst")))
+        summary = open(os.path.join(out, "summary.md")).read()
+        check("hydro: summary.md lists the WAMIT files",
+              "`pontoon.1`" in summary and "`pontoon.3`" in summary, summary)
+        if HAVE_NETCDF:
+            check("hydro: summary.md lists coefficients.nc", "`coefficients.nc`" in summary)
 
     # 1b. the same pontoon from the committed Gmsh mesh: the contour comes from the mesh's
     # body edges (their orientation is the mesh's), straight here, so the Froude-Krylov force
@@ -366,6 +371,9 @@ def main():
             check_coefficients_nc(out, xr, "run")
             check_rao_nc(out, xr, "run")
             check_hst(out, "flume", "run")
+            summary = open(os.path.join(out, "summary.md")).read()
+            check("run: summary.md lists the exports", all(f"`{n}`" in summary for n in (
+                "coefficients.nc", "rao.nc", "flume.1", "flume.3", "flume.hst")), summary)
             check_wamit_coefficients(read_csv(os.path.join(out, "coefficients.csv")), out,
                                      "flume", "run")
 
