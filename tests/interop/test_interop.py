@@ -287,6 +287,35 @@ def check_rao_nc(folder, xr, tag):
     ds.close()
 
 
+def check_capytaine_rao(folder, xr):
+    """The equations of motion as a Capytaine user writes them from the two files
+    (capytaine.post_pro.rao: [-w^2 (M + A) - i w B + C + K] X = F, the 3D dofs), with the 3D
+    body's A, B, F = the per-unit-length values x body_length: the RAO must be rao.nc's, so
+    the dof signs of every matrix and vector are consistent (no damping beyond potential flow
+    in this case)"""
+    import numpy as np
+    co = xr.open_dataset(os.path.join(folder, "coefficients.nc"))
+    ra = xr.open_dataset(os.path.join(folder, "rao.nc"))
+    length = co.attrs["body_length"]
+    order = dict(influenced_dof=LABEL, radiating_dof=LABEL)
+    m = ra["inertia_matrix"].sel(**order).transpose("influenced_dof", "radiating_dof").values
+    c = ra["hydrostatic_stiffness"].sel(**order).transpose("influenced_dof", "radiating_dof").values
+    k = ra["mooring_stiffness"].sel(**order).transpose("influenced_dof", "radiating_dof").values
+    ex = merge_complex(co["excitation_force"].sel(influenced_dof=LABEL))[:, 0, :]
+    rao = merge_complex(ra["RAO"].sel(radiating_dof=LABEL))
+    for i, w in enumerate(co["omega"].values):
+        a = co["added_mass"].isel(omega=i).sel(**order).transpose("influenced_dof", "radiating_dof").values
+        b = co["radiation_damping"].isel(omega=i).sel(**order).transpose("influenced_dof",
+                                                                        "radiating_dof").values
+        h = -w ** 2 * (m + length * a) - 1j * w * length * b + c + k
+        x = np.linalg.solve(h, length * ex[i])
+        for j in range(3):
+            close(f"Capytaine-style RAO[{i}] {LABEL[j]}", x[j], rao[i, j], rel=1e-7,
+                  scale=abs(rao[i, j]))
+    co.close()
+    ra.close()
+
+
 def main():
     try:
         import numpy  # noqa: F401
@@ -371,6 +400,7 @@ def main():
             check_coefficients_nc(out, xr, "run")
             check_rao_nc(out, xr, "run")
             check_hst(out, "flume", "run")
+            check_capytaine_rao(out, xr)
             summary = open(os.path.join(out, "summary.md")).read()
             check("run: summary.md lists the exports", all(f"`{n}`" in summary for n in (
                 "coefficients.nc", "rao.nc", "flume.1", "flume.3", "flume.hst")), summary)
