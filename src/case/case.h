@@ -29,6 +29,10 @@ enum lw_sea_kind { LW_SEA_NONE = 0, LW_SEA_BRETSCHNEIDER, LW_SEA_PIERSON_MOSKOWI
 /* drift.linearise_about: the state the mooring is linearised about for the first-order
  * motions when the run solves an offset equilibrium (a sea state and mooring lines) */
 enum { LW_LINEARISE_OFFSET = 0, LW_LINEARISE_REST = 1 };
+/* drift.qtf: the difference-frequency QTF of the slow-drift force spectrum: Newman's
+ * approximation from the mean drift (default) or the 2D section's own (its quadratic part,
+ * src/motion/qtf.h) */
+enum { LW_QTF_NEWMAN = 0, LW_QTF_FULL = 1 };
 
 /* Where each key of the file was found, to point error messages at it. */
 
@@ -93,6 +97,7 @@ typedef struct lw_case {
         double low_frequency_damping; /* sway, fraction of critical (default 0.05) */
         int linearise_about;          /* LW_LINEARISE_OFFSET (default) or LW_LINEARISE_REST:
                                        * the mooring state of the first-order motions */
+        int qtf;                      /* LW_QTF_NEWMAN (default) or LW_QTF_FULL */
     } drift;
     struct {
         double current_speed;    /* steady current along +x, m/s (default 0) */

@@ -80,6 +80,7 @@ static const cyaml_schema_field_t waves_fields[] = {
 static const cyaml_schema_field_t drift_fields[] = {
     CYAML_FIELD_FLOAT_PTR("low_frequency_damping", OPT, raw_drift, low_frequency_damping),
     CYAML_FIELD_STRING_PTR("linearise_about", OPT, raw_drift, linearise_about, 1, 16),
+    CYAML_FIELD_STRING_PTR("qtf", OPT, raw_drift, qtf, 1, 16),
     CYAML_FIELD_END};
 
 static const cyaml_schema_field_t environment_fields[] = {

@@ -36,6 +36,7 @@ typedef struct raw_waves { double height; } raw_waves;
 typedef struct raw_drift {
     double *low_frequency_damping;
     char *linearise_about;
+    char *qtf;
 } raw_drift;
 typedef struct raw_environment {
     double *current_speed, *drag_coefficient, *wind_force;

@@ -1358,6 +1358,10 @@ static int convert(const raw_case *raw, lw_case *c, const lw_case_locator *loc, 
             LW_TRY(map_enum(raw->drift->linearise_about, states, 2, &c->drift.linearise_about,
                             loc, "drift.linearise_about", err));
         }
+        if (raw->drift->qtf) {
+            static const char *const kinds[] = {"newman", "full"};
+            LW_TRY(map_enum(raw->drift->qtf, kinds, 2, &c->drift.qtf, loc, "drift.qtf", err));
+        }
     }
     if (raw->environment) {
         c->environment.current_speed = opt(raw->environment->current_speed, 0.0);

@@ -40,6 +40,8 @@
 #include "drift.h"
 #include "hydro_fem.h"
 #include "lw_alloc.h"
+#include "qtf.h"
+#include "csv.h"
 
 #define TABLE_UNIFORM 121
 #define TABLE_RESONANCE 41
@@ -49,6 +51,9 @@ void lw_drift_run_free(lw_drift_run **d)
     if (!d || !*d)
         return;
     lw_offset_result_free(&(*d)->offset);
+    lw_qtf_body_free(&(*d)->qtf_moored);
+    lw_qtf_body_free(&(*d)->qtf_fixed);
+    lw_free((*d)->qtf_sway);
     lw_free((*d)->rao_forms);
     lw_free((*d)->rao_fixed_sway);
     lw_free(*d);
@@ -165,6 +170,42 @@ static int offset_settled(const double a[3], const double b[3], double change[3]
 
 #define OFFSET_MAX_PASSES 30
 
+/* drift.qtf: full: table frequency i's first-order state of the moored body (motions xi) and
+ * of the fixed body, from its body field (the memo's copy: no solve) */
+static int qtf_state_at(lw_motion_run *r, lw_hydro_plan *plan, lw_body_field *field,
+                        lw_drift_run *d, int i, double omega, const double complex xi[3],
+                        lw_error *err)
+{
+    lw_hydro_point hp;
+    static const double complex zero[3] = {0, 0, 0};
+    LW_TRY(eval_at(r, plan, field, omega, &hp, err));
+    LW_TRY(lw_qtf_body_set(d->qtf_moored, i, omega, field, xi, err));
+    return lw_qtf_body_set(d->qtf_fixed, i, omega, field, zero, err);
+}
+
+/* the moored sway QTF on the table, whole structure (L per metre), and how far its diagonal
+ * (near field) is from the far-field mean drift the Newman table D uses */
+static int qtf_table(lw_drift_run *d, int n, double L, const double *D, lw_error *err)
+{
+    d->qtf_sway = lw_malloc((size_t)n * (size_t)n * sizeof *d->qtf_sway);
+    if (!d->qtf_sway)
+        return lw_fail(err, LW_ENOMEM, "drift.qtf = full: out of memory for the %d x %d QTF",
+                       n, n);
+    double worst = 0, scale = 0;
+    for (int i = 0; i < n; ++i) {
+        for (int j = i; j < n; ++j) {
+            lw_qtf_terms t;
+            LW_TRY(lw_qtf_pair(d->qtf_moored, i, j, &t, err));
+            d->qtf_sway[(size_t)i * n + j] = L * t.total[0];
+            d->qtf_sway[(size_t)j * n + i] = L * conj(t.total[0]);
+        }
+        worst = fmax(worst, fabs(creal(d->qtf_sway[(size_t)i * n + i]) - D[3 * i]));
+        scale = fmax(scale, fabs(D[3 * i]));
+    }
+    d->qtf_diag_far_rel = scale > 0 ? worst / scale : 0.0;
+    return LW_OK;
+}
+
 int lw_drift_run_compute(const lw_case *c, lw_motion_run *r, lw_error *err)
 {
     lw_drift_run *d = lw_calloc(1, sizeof *d);
@@ -192,6 +233,13 @@ int lw_drift_run_compute(const lw_case *c, lw_motion_run *r, lw_error *err)
                 "forces are not computed (nan) and left out of the offset");
     }
     d->near_field = field != NULL;
+    d->qtf_full = c->drift.qtf == LW_QTF_FULL;
+    if (d->qtf_full && !field) {
+        lw_body_field_free(&field);
+        return lw_fail(err, LW_EINVAL, "drift.qtf = full: the difference-frequency QTF needs "
+                       "the body-surface field of the FEM (method: fem, a section meeting the "
+                       "free surface at two points); use drift.qtf: newman here");
+    }
     /* 1. per RAO frequency: the fixed-body far field and the near-field quadratic form (the
      * columns are filled by lw_drift_run_finish from the final motions) */
     d->n_rao = r->n;
@@ -224,6 +272,8 @@ int lw_drift_run_compute(const lw_case *c, lw_motion_run *r, lw_error *err)
         d->rao_fixed_sway[i] = lw_drift_far_field(&c->water, hp.k0, hp.reflection,
                                                   hp.transmission);
     }
+    if (st == LW_OK && d->qtf_full && !r->response)
+        note(d, "drift.qtf = full has no effect without a sea state (no slow drift computed)");
     if (st < 0 || !r->response) {
         lw_body_field_free(&field);
         return st;
@@ -267,6 +317,14 @@ int lw_drift_run_compute(const lw_case *c, lw_motion_run *r, lw_error *err)
             omega[u++] = omega[i];
     n = u;
     d->n_table = n;
+    if (d->qtf_full &&
+        ((st = lw_qtf_body_create(&d->qtf_moored, n, &c->water, c->rotation_x, c->rotation_z,
+                                  sec->displaced_area, field, err)) < 0 ||
+         (st = lw_qtf_body_create(&d->qtf_fixed, n, &c->water, c->rotation_x, c->rotation_z,
+                                  sec->displaced_area, field, err)) < 0)) {
+        lw_error_prefix(err, "drift.qtf = full: ");
+        goto done;
+    }
     if ((st = prefetch(r, field, omega, n, err)) < 0)
         goto done;
     for (int i = 0; i < n; ++i) {
@@ -350,6 +408,9 @@ int lw_drift_run_compute(const lw_case *c, lw_motion_run *r, lw_error *err)
     if (c->n_lines == 0) {
         note(d, "no mooring lines: no offset equilibrium (a free body drifts away under a mean "
                 "force of %.4g N)", d->external[0]);
+        if (d->qtf_full)
+            note(d, "drift.qtf = full has no effect without mooring lines (no slow drift "
+                    "computed)");
         goto done;
     }
     if (!d->offset_settled)
@@ -368,6 +429,8 @@ int lw_drift_run_compute(const lw_case *c, lw_motion_run *r, lw_error *err)
         for (int i = 0; i < n && st == LW_OK; ++i) {
             lw_motion_point mp;
             if ((st = lw_motion_solve(osys, &hps[i], &mp, err)) < 0)
+                break;
+            if (d->qtf_full && (st = qtf_state_at(r, plan, field, d, i, omega[i], mp.xi, err)) < 0)
                 break;
             double s = lw_spectrum_density_omega(&sp, omega[i]);
             for (int l = 0; l < c->n_lines; ++l) {
@@ -397,11 +460,32 @@ int lw_drift_run_compute(const lw_case *c, lw_motion_run *r, lw_error *err)
         if ((st = lw_slow_drift_compute(&sp, n, omega, D, K, M, c->drift.low_frequency_damping,
                                         &d->slow, err)) < 0)
             goto done;
-        if (d->slow.in_band)
+        if (d->qtf_full) {
+            d->slow_newman = d->slow;
+            if ((st = qtf_table(d, n, L, D, err)) < 0)
+                goto done;
+            lw_qtf_grid grid = {n, omega, d->qtf_sway};
+            if ((st = lw_slow_drift_compute_with(&sp, n, omega, D, lw_qtf_force_spectrum_fn,
+                                                 &grid, K, M, c->drift.low_frequency_damping,
+                                                 &d->slow, err)) < 0)
+                goto done;
+            note(d, "drift.qtf = full: the slow-drift force spectrum uses the difference-"
+                    "frequency QTF's quadratic part only (first-order products on the body, "
+                    "near field); the second-order potential's force (free-surface forcing, "
+                    "bound set-down wave) is NOT included, so the QTF off its diagonal is "
+                    "incomplete, increasingly with the difference frequency");
+        }
+        if (d->slow.in_band && !d->qtf_full)
             note(d, "the sway natural frequency (%.4g Hz) lies inside the wave band (above "
                     "0.4 f_p = %.4g Hz): Newman's approximation of the slow-drift force is rough "
-                    "there and the LF and WF sway overlap (the full difference-frequency QTF is "
-                    "not implemented)", d->slow.omega_n / (2 * M_PI), 0.4 * sp.fp_hz);
+                    "there and the LF and WF sway overlap (drift.qtf: full uses the QTF's "
+                    "quadratic part instead; the second-order potential's part is not "
+                    "implemented)", d->slow.omega_n / (2 * M_PI), 0.4 * sp.fp_hz);
+        else if (d->slow.in_band)
+            note(d, "the sway natural frequency (%.4g Hz) lies inside the wave band (above "
+                    "0.4 f_p = %.4g Hz): the LF and WF sway overlap, and the slow-drift force "
+                    "there lacks the second-order potential's part of the QTF (not implemented)",
+                 d->slow.omega_n / (2 * M_PI), 0.4 * sp.fp_hz);
         double duration = 3600.0 * c->design.duration_h;
         d->n_lines = c->n_lines;
         for (int l = 0; l < c->n_lines; ++l) {
@@ -496,13 +580,62 @@ int lw_drift_run_finish(const lw_case *c, lw_motion_run *r, lw_error *err)
         for (size_t k = 0; k < sizeof rows / sizeof rows[0] && st == LW_OK; ++k)
             st = lw_response_add_row(res, rows[k].name, rows[k].unit, rows[k].v, rows[k].p, err);
     }
+    /* drift.qtf: full: lf_sway above is from the QTF; Newman's beside it for comparison */
+    if (st == LW_OK && d->qtf_sway)
+        st = lw_response_add_row(res, "lf_sway_newman", "m", d->slow_newman.significant,
+                                 2 * M_PI / d->slow_newman.omega_n, err);
     return st;
+}
+
+/* qtf.csv: the upper triangle omega_j >= omega_i of the table (the rest is the conjugate),
+ * per metre of structure per m^2 of wave amplitude */
+static int write_qtf(const lw_drift_run *d, const char *dir, lw_error *err)
+{
+    lw_csv *csv;
+    LW_TRY(lw_csv_open(&csv, dir, "qtf.csv",
+                       "omega_i,omega_j,mu,qtf_sway_re,qtf_sway_im,"
+                       "qtf_sway_waterline_re,qtf_sway_waterline_im,"
+                       "qtf_sway_velocity_re,qtf_sway_velocity_im,"
+                       "qtf_sway_motion_re,qtf_sway_motion_im,"
+                       "qtf_sway_rotation_re,qtf_sway_rotation_im,"
+                       "qtf_sway_hydrostatic_re,qtf_sway_hydrostatic_im,"
+                       "qtf_sway_fixed_re,qtf_sway_fixed_im,"
+                       "qtf_heave_re,qtf_heave_im,qtf_roll_re,qtf_roll_im", err));
+    const int n = lw_qtf_body_count(d->qtf_moored);
+    for (int i = 0; i < n; ++i)
+        for (int j = i; j < n; ++j) {
+            lw_qtf_terms t, tf;
+            int st = lw_qtf_pair(d->qtf_moored, i, j, &t, err);
+            if (st == LW_OK)
+                st = lw_qtf_pair(d->qtf_fixed, i, j, &tf, err);
+            if (st < 0) {
+                lw_csv_abort(&csv);
+                return st;
+            }
+            double wi = lw_qtf_body_omega(d->qtf_moored, i), wj = lw_qtf_body_omega(d->qtf_moored, j);
+            const double complex v[] = {t.total[0], t.waterline[0], t.velocity[0], t.motion[0],
+                                        t.rotation[0], t.hydrostatic[0], tf.total[0],
+                                        t.total[1], t.total[2]};
+            lw_csv_num(csv, wi);
+            lw_csv_num(csv, wj);
+            lw_csv_num(csv, wj - wi);
+            for (size_t k = 0; k < sizeof v / sizeof v[0]; ++k) {
+                lw_csv_num(csv, creal(v[k]));
+                lw_csv_num(csv, cimag(v[k]));
+            }
+            lw_csv_end_row(csv);
+        }
+    return lw_csv_commit(&csv, err);
 }
 
 int lw_drift_run_write(const lw_motion_run *r, const char *dir, lw_error *err)
 {
     const lw_drift_run *d = r->drift;
-    if (!d || !d->has_offset || d->n_lines == 0)
+    if (!d)
+        return LW_OK;
+    if (d->qtf_sway)
+        LW_TRY(write_qtf(d, dir, err));
+    if (!d->has_offset || d->n_lines == 0)
         return LW_OK;
     return lw_line_loads_write_csv(dir, d->loads, d->n_lines, err);
 }
@@ -528,8 +661,17 @@ void lw_drift_run_print(const lw_case *c, const lw_motion_run *r)
            "%.5g N/m\n", d->offset.xi[0], d->offset.xi[1], d->offset.xi[2] * 180 / M_PI,
            d->still_xi[0], d->still_xi[1], d->still_xi[2] * 180 / M_PI,
            d->offset.stiffness[0][0]);
-    printf("  slow-drift sway (Newman, %.3g of critical damping, T_n %.4g s): significant %.4g m\n",
-           d->slow.damping_fraction, 2 * M_PI / d->slow.omega_n, d->slow.significant);
+    if (d->qtf_sway)
+        printf("  slow-drift sway (drift.qtf full: the QTF's quadratic part, no second-order "
+               "potential; %.3g of critical damping, T_n %.4g s): significant %.4g m (Newman's "
+               "approximation: %.4g m); the QTF diagonal is within %.2g of the largest far-field "
+               "mean drift of the table (qtf.csv)\n", d->slow.damping_fraction,
+               2 * M_PI / d->slow.omega_n, d->slow.significant, d->slow_newman.significant,
+               d->qtf_diag_far_rel);
+    else
+        printf("  slow-drift sway (Newman, %.3g of critical damping, T_n %.4g s): significant "
+               "%.4g m\n", d->slow.damping_fraction, 2 * M_PI / d->slow.omega_n,
+               d->slow.significant);
     printf("  line loads in %.4g h (safety factor %.3g required):\n", c->design.duration_h,
            c->design.safety_factor);
     for (int l = 0; l < d->n_lines; ++l) {

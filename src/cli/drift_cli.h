@@ -6,6 +6,8 @@
 #ifndef LW_DRIFT_CLI_H
 #define LW_DRIFT_CLI_H
 
+#include <complex.h>
+
 #include "line_loads.h"
 #include "motion_cli.h"
 #include "offset.h"
@@ -36,8 +38,14 @@ typedef struct lw_drift_run {
     int n_rao;
     struct lw_drift_form *rao_forms; /* near-field quadratic form per RAO frequency (or NULL) */
     double *rao_fixed_sway;    /* fixed-body far-field sway drift per m, per RAO frequency */
+    /* drift.qtf: full: the slow drift from the QTF's quadratic part (qtf.h) on the table */
+    int qtf_full;
+    lw_slow_drift slow_newman; /* Newman's slow drift at the offset, for comparison (full) */
+    struct lw_qtf_body *qtf_moored, *qtf_fixed; /* first-order states per table frequency */
+    double complex *qtf_sway;  /* n_table^2: moored sway T(w_i, w_j), whole structure N/m^2 */
+    double qtf_diag_far_rel;   /* max |T_ii - far-field D_i| / max |D| over the table */
     int n_notes;
-    char notes[LW_DRIFT_MAX_NOTES][240]; /* validity warnings (screen) */
+    char notes[LW_DRIFT_MAX_NOTES][400]; /* validity warnings (screen) */
 } lw_drift_run;
 
 /* After the run's first-order analysis at rest: the drift per RAO frequency (kept as forms),
@@ -51,7 +59,7 @@ int lw_drift_run_offset_mooring(const lw_case *c, lw_drift_run *d, lw_mooring_ma
  * motions, and the statistics rows. */
 int lw_drift_run_finish(const lw_case *c, lw_motion_run *r, lw_error *err);
 void lw_drift_run_free(lw_drift_run **d);
-/* line_loads.csv (with mooring lines and a sea state) */
+/* line_loads.csv (with mooring lines and a sea state); qtf.csv with drift.qtf: full */
 int lw_drift_run_write(const lw_motion_run *r, const char *dir, lw_error *err);
 void lw_drift_run_print(const lw_case *c, const lw_motion_run *r);
 

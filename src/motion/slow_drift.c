@@ -39,10 +39,22 @@ double lw_slow_drift_force_spectrum(const lw_spectrum *sp, int n, const double *
     return 8.0 * sum * h;
 }
 
-typedef struct lf_ctx {
-    const lw_spectrum *sp;
+/* Newman's S_F of the table as a force-spectrum callback */
+typedef struct newman_ctx {
     int n;
     const double *omega, *D;
+} newman_ctx;
+
+static double newman_fn(const void *ctx, const lw_spectrum *sp, double mu)
+{
+    const newman_ctx *c = ctx;
+    return lw_slow_drift_force_spectrum(sp, c->n, c->omega, c->D, mu);
+}
+
+typedef struct lf_ctx {
+    const lw_spectrum *sp;
+    lw_force_spectrum_fn sf;
+    const void *sf_ctx;
     double K, M, B;
 } lf_ctx;
 
@@ -51,7 +63,7 @@ static void lf_integrand(const lf_ctx *c, double mu, double v[2])
 {
     double re = c->K - c->M * mu * mu, im = mu * c->B;
     double h2 = 1.0 / (re * re + im * im);
-    double s = lw_slow_drift_force_spectrum(c->sp, c->n, c->omega, c->D, mu);
+    double s = c->sf(c->sf_ctx, c->sp, mu);
     v[0] = h2 * s;
     v[1] = mu * mu * h2 * s;
 }
@@ -102,8 +114,17 @@ static void integrate_lf(const lf_ctx *c, double a, double b, const double tol[2
 int lw_slow_drift_compute(const lw_spectrum *sp, int n, const double *omega, const double *D,
                           double K, double M, double zeta, lw_slow_drift *out, lw_error *err)
 {
+    newman_ctx nc = {n, omega, D};
+    return lw_slow_drift_compute_with(sp, n, omega, D, newman_fn, &nc, K, M, zeta, out, err);
+}
+
+int lw_slow_drift_compute_with(const lw_spectrum *sp, int n, const double *omega,
+                               const double *D, lw_force_spectrum_fn sf, const void *sf_ctx,
+                               double K, double M, double zeta, lw_slow_drift *out,
+                               lw_error *err)
+{
     memset(out, 0, sizeof *out);
-    if (!sp || n < 2 || !omega || !D)
+    if (!sp || n < 2 || !omega || !D || !sf)
         return lw_fail(err, LW_EINVAL, "slow drift: need a spectrum and >= 2 drift samples");
     for (int i = 1; i < n; ++i)
         if (!(omega[i] > omega[i - 1]))
@@ -124,13 +145,13 @@ int lw_slow_drift_compute(const lw_spectrum *sp, int n, const double *omega, con
     out->damping = 2.0 * zeta * sqrt(K * M);
     out->omega_n = sqrt(K / M);
     out->in_band = out->omega_n > 0.4 * 2.0 * M_PI * sp->fp_hz; /* inside the wave band */
-    lf_ctx c = {sp, n, omega, D, K, M, out->damping};
+    lf_ctx c = {sp, sf, sf_ctx, K, M, out->damping};
     double mu_max = omega[n - 1] - omega[0], wn = out->omega_n;
     /* split at the resonance and its half-power band, so the narrow peak is always sampled */
     double brk[5] = {0.0, wn * (1 - 5 * zeta), wn, wn * (1 + 5 * zeta), mu_max};
     /* absolute tolerances: 1e-6 of the quasi-static estimate and of the resonant peak area */
-    double sf_n = lw_slow_drift_force_spectrum(sp, n, omega, D, fmin(wn, mu_max));
-    double sf_0 = lw_slow_drift_force_spectrum(sp, n, omega, D, 0.0);
+    double sf_n = sf(sf_ctx, sp, fmin(wn, mu_max));
+    double sf_0 = sf(sf_ctx, sp, 0.0);
     double scale0 = fmax(sf_n * M_PI / (2 * K * out->damping), sf_0 * mu_max / (K * K));
     double tol[2] = {1e-6 * scale0 + 1e-300, 1e-6 * scale0 * fmax(wn * wn, 1e-12) + 1e-300};
     double tot[2] = {0, 0};
@@ -149,7 +170,7 @@ int lw_slow_drift_compute(const lw_spectrum *sp, int n, const double *omega, con
     /* the force variance (for the screen) on a plain grid */
     double h = mu_max / 400, fs = 0;
     for (int i = 0; i <= 400; ++i) {
-        double v = lw_slow_drift_force_spectrum(sp, n, omega, D, i * h);
+        double v = sf(sf_ctx, sp, i * h);
         fs += (i == 0 || i == 400) ? 0.5 * v : v;
     }
     out->force_m0 = fs * h;

@@ -9,7 +9,8 @@
  * ascending grid covering the spectrum; it is interpolated linearly between the samples and
  * taken as 0 outside.  Newman's approximation is good when the sway natural frequency is
  * far below the wave frequencies; slow_drift reports how far (in_band when it is not: the
- * difference-frequency QTF would then be needed, which is not implemented). */
+ * difference-frequency QTF would then be needed: lw_slow_drift_compute_with takes another
+ * S_F, e.g. qtf.h's from the QTF table of drift.qtf: full). */
 #ifndef LW_SLOW_DRIFT_H
 #define LW_SLOW_DRIFT_H
 
@@ -33,6 +34,16 @@ typedef struct lw_slow_drift {
 int lw_slow_drift_compute(const lw_spectrum *sp, int n, const double *omega, const double *D,
                           double stiffness, double mass, double damping_fraction,
                           lw_slow_drift *out, lw_error *err);
+
+/* A slow-drift force spectrum S_F(mu), N^2 s/rad (ctx: the caller's table). */
+typedef double (*lw_force_spectrum_fn)(const void *ctx, const lw_spectrum *sp, double mu);
+
+/* The same with S_F from sf (the mean force still 2 \int S D from the table D, whose omega
+ * grid also bounds mu to omega[n-1] - omega[0]). */
+int lw_slow_drift_compute_with(const lw_spectrum *sp, int n, const double *omega,
+                               const double *D, lw_force_spectrum_fn sf, const void *sf_ctx,
+                               double stiffness, double mass, double damping_fraction,
+                               lw_slow_drift *out, lw_error *err);
 
 /* S_F(mu) of the table (for tests and the plots), N^2 s/rad. */
 double lw_slow_drift_force_spectrum(const lw_spectrum *sp, int n, const double *omega,
