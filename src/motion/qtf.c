@@ -242,8 +242,9 @@ double lw_qtf_force_spectrum(const lw_spectrum *sp, const lw_qtf_grid *g, double
         return 0.0;
     double h = (b - a) / (INNER_POINTS - 1), sum = 0;
     for (int i = 0; i < INNER_POINTS; ++i) {
-        double w = a + i * h;
-        double complex T = lw_qtf_grid_eval(g, w, w + mu);
+        /* clamped: the last node's w + mu may round past the grid */
+        double w = fmax(a + i * h, a), w2 = fmin(w + mu, g->omega[g->n - 1]);
+        double complex T = lw_qtf_grid_eval(g, w, w2);
         double v = lw_spectrum_density_omega(sp, w) * lw_spectrum_density_omega(sp, w + mu) *
                    creal(T * conj(T));
         sum += (i == 0 || i == INNER_POINTS - 1) ? 0.5 * v : v;

@@ -29,6 +29,11 @@ test('offset_linearisation', executable('test_offset_linearisation',
   'test_offset_linearisation.c', link_with : lw_cli, include_directories : [lw_inc, test_inc],
   dependencies : lw_cli_deps), suite : 'cli', timeout : 600)
 
+# issue 13 point 2: drift.qtf (newman | full) of a motion run (needs the library)
+test('qtf_cli', executable('test_qtf_cli', 'test_qtf_cli.c', link_with : lw_cli,
+  include_directories : [lw_inc, test_inc], dependencies : lw_cli_deps), suite : 'cli',
+  timeout : 600)
+
 # libFuzzer harness of the case reader: only with -Dfuzz=true and clang; run it with
 # tests/cli/fuzz_short.sh BUILD_DIR SECONDS (seed corpus: tests/cli/corpus/).
 if get_option('fuzz') and cc.get_id() == 'clang'

@@ -24,3 +24,7 @@ test('test_drift_heave_roll', executable('test_drift_heave_roll', 'test_drift_he
 test('test_damping', executable('test_damping', 'test_damping.c',
   include_directories : test_inc, dependencies : [lw_motion_dep, lw_eigen_dep]),
   suite : 'motion', timeout : 300)
+# difference-frequency QTF (quadratic part) and its slow-drift spectrum (issue 13 point 2)
+test('test_qtf', executable('test_qtf', 'test_qtf.c',
+  include_directories : test_inc, dependencies : [lw_motion_dep, lw_fem_dep, lw_mooring_dep]),
+  suite : 'motion', timeout : 300)
