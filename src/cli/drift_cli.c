@@ -26,6 +26,10 @@
  *  - the slow-drift sway about the offset: the mooring's tangent sway stiffness there, mass
  *    M + L mu_11 at the sway natural frequency, damping drift.low_frequency_damping of
  *    critical (a user value: potential flow gives almost none at these frequencies);
+ *  - drift.qtf: full: the slow-drift force spectrum from the QTF's quadratic part (qtf.h) of
+ *    the table's frequencies, the motions those linearised at the offset (the table's last
+ *    motion solve); Newman's figure is kept beside it; the second-order potential's part is
+ *    not computed and a note says so on every such run;
  *  - line loads: mean = the catenary tension at the offset; WF = the first-order motions with
  *    the mooring linearised at the offset (the table's hydrodynamics, eq. 39 solved again);
  *    LF = dT/dsway at the offset times the slow-drift sway. */
