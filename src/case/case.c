@@ -115,6 +115,11 @@ int lw_case_validate(const lw_case *c, const lw_case_locator *loc, lw_error *err
                        "%s: key 'method' = eigenfunction works for rectangle sections only (use "
                        "method: fem for a mesh)",
                        lw_case_where(loc, "method", where, sizeof where));
+    if (c->method == LW_METHOD_EIGENFUNCTION && c->drift.qtf == LW_QTF_FULL)
+        return lw_fail(err, LW_EINVAL,
+                       "%s: key 'drift.qtf' = full needs the body-surface potentials of the FEM "
+                       "(method: fem); method: eigenfunction has only drift.qtf: newman",
+                       lw_case_where(loc, "drift.qtf", where, sizeof where));
     RANGE("fem.refinement", c->fem.refinement, 0, 6, 0, "(levels)");
     RANGE("fem.radiation_distance", c->fem.radiation_distance, 0.0, 1.0e6, 0, "m (0 = automatic)");
     if (c->section.shape == LW_SHAPE_RECTANGLE && c->fem.radiation_distance > 0 &&

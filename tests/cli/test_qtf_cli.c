@@ -9,7 +9,8 @@
  *    mean drift of the same table of the run's first-order motions within 2e-2 of its largest
  *    value (near field vs the far field the table uses, several frequencies at the roll
  *    resonance included);
- *  - a wrong value is refused at its key with the allowed values. */
+ *  - a wrong value is refused at its key with the allowed values, and so is full with the
+ *    eigenfunction method (no body-surface potentials). */
 #include "cli_run.h"
 
 #include <math.h>
@@ -173,6 +174,22 @@ int main(void)
               strstr(e2.message, "full") && strstr(e2.message, "qtf.yaml:"));
     if (st == 0)
         lw_case_free(&bad);
+    /* the eigenfunction method has no body-surface field: refused at the key */
+    char text[4096], swapped[4200];
+    snprintf(text, sizeof text, case_fmt, "drift: {qtf: full}\n");
+    char *m = strstr(text, "method: fem");
+    CHECK("case has method: fem", m != NULL);
+    if (m) {
+        snprintf(swapped, sizeof swapped, "%.*smethod: eigenfunction%s", (int)(m - text), text,
+                 m + strlen("method: fem"));
+        lw_error e3 = {0};
+        st = lw_case_read_yaml_string(&bad, swapped, strlen(swapped), "qtf.yaml", &e3);
+        printf("eigenfunction: %s\n", e3.message);
+        CHECK("drift.qtf: full with method: eigenfunction refused at its key",
+              st != 0 && strstr(e3.message, "drift.qtf") && strstr(e3.message, "qtf.yaml:"));
+        if (st == 0)
+            lw_case_free(&bad);
+    }
     cli_rm_rf(dir);
     return lw_test_finish("test_qtf_cli");
 }
