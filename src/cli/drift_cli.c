@@ -616,7 +616,8 @@ static int write_qtf(const lw_drift_run *d, const char *dir, lw_error *err)
                 lw_csv_abort(&csv);
                 return st;
             }
-            double wi = lw_qtf_body_omega(d->qtf_moored, i), wj = lw_qtf_body_omega(d->qtf_moored, j);
+            double wi = lw_qtf_body_omega(d->qtf_moored, i);
+            double wj = lw_qtf_body_omega(d->qtf_moored, j);
             const double complex v[] = {t.total[0], t.waterline[0], t.velocity[0], t.motion[0],
                                         t.rotation[0], t.hydrostatic[0], tf.total[0],
                                         t.total[1], t.total[2]};

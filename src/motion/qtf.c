@@ -7,7 +7,8 @@
 
 #include "lw_alloc.h"
 
-#define INNER_POINTS 801 /* trapezoid nodes of the inner (omega) integral of S_F (as slow_drift.c) */
+/* trapezoid nodes of the inner (omega) integral of S_F, as slow_drift.c */
+#define INNER_POINTS 801
 
 /* the state of one frequency */
 typedef struct qtf_state {

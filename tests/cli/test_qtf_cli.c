@@ -124,7 +124,8 @@ int main(void)
         char *text = cli_read_file(path, &len);
         CHECK("full: qtf.csv", text != NULL);
         if (text) {
-            CHECK("qtf.csv header", strncmp(text, "omega_i,omega_j,mu,qtf_sway_re,qtf_sway_im,", 43) == 0);
+            const char *head = "omega_i,omega_j,mu,qtf_sway_re,qtf_sway_im,";
+            CHECK("qtf.csv header", strncmp(text, head, strlen(head)) == 0);
             int n = d->n_table, rows = 0, diag = 0;
             double worst_im = 0, worst = 0, dmax = 0;
             char *line = strchr(text, '\n');

@@ -9,7 +9,8 @@
  *  - a bichromatic wave on a (nearly) vertical wall, the deep-draft section T = 0.9 h at kh about
  *    3 that reflects almost everything: the quadratic part of the difference-frequency force
  *    against the closed form of the standing wave written here,
- *      T(i, j) = rho g e^{i (k_i - k_j) x_w} [1 - g k_i k_j I_ij / (w_i w_j cosh k_i h cosh k_j h)],
+ *      T(i, j) = rho g e^{i (k_i - k_j) x_w}
+ *                [1 - g k_i k_j I_ij / (w_i w_j cosh k_i h cosh k_j h)],
  *      I_ij = \int_{-d}^{0} sinh k_i(z + h) sinh k_j(z + h) dz,
  *    (the waterline term of the doubled elevation and the velocity term of the standing wave's
  *    vertical velocity on the wall at x_w = -B/2; at i = j it is the wall limit
@@ -142,8 +143,9 @@ static void flume_checks(void)
     const lw_water *w = &fl.water;
     const double A = fl.B * fl.T;
     lw_qtf_body *moored = NULL, *fixed = NULL;
-    CHECK("qtf bodies", lw_qtf_body_create(&moored, NF, w, fl.x_c, fl.z_c, A, fl.field, &err) == 0 &&
-                            lw_qtf_body_create(&fixed, NF, w, fl.x_c, fl.z_c, A, fl.field, &err) == 0);
+    int made = lw_qtf_body_create(&moored, NF, w, fl.x_c, fl.z_c, A, fl.field, &err) == 0 &&
+               lw_qtf_body_create(&fixed, NF, w, fl.x_c, fl.z_c, A, fl.field, &err) == 0;
+    CHECK("qtf bodies", made);
     if (!moored || !fixed || !sys)
         goto out;
 
@@ -213,7 +215,8 @@ static void flume_checks(void)
     {
         const double w0 = 2 * M_PI * 0.7, dw[4] = {0.04, 0.02, 0.01, 0.005};
         lw_qtf_body *q = NULL;
-        CHECK("continuity body", lw_qtf_body_create(&q, 5, w, fl.x_c, fl.z_c, A, fl.field, &err) == 0);
+        CHECK("continuity body",
+              lw_qtf_body_create(&q, 5, w, fl.x_c, fl.z_c, A, fl.field, &err) == 0);
         lw_hydro_point hp;
         lw_motion_point mp;
         int ok = q && set_frequency(&fl, sys, q, NULL, 0, w0, &hp, &mp, &err) == 0;
@@ -327,8 +330,9 @@ static double sinh_sinh(double a, double b, double s0, double s1)
     if (fabs(a - b) < 1e-12 * a) {
         return (sinh(2 * a * s1) - sinh(2 * a * s0)) / (4 * a) - (s1 - s0) / 2;
     }
-    double p1 = (a * cosh(a * s1) * sinh(b * s1) - b * sinh(a * s1) * cosh(b * s1)) / (a * a - b * b);
-    double p0 = (a * cosh(a * s0) * sinh(b * s0) - b * sinh(a * s0) * cosh(b * s0)) / (a * a - b * b);
+    double d = a * a - b * b;
+    double p1 = (a * cosh(a * s1) * sinh(b * s1) - b * sinh(a * s1) * cosh(b * s1)) / d;
+    double p0 = (a * cosh(a * s0) * sinh(b * s0) - b * sinh(a * s0) * cosh(b * s0)) / d;
     return p1 - p0;
 }
 
