@@ -24,3 +24,8 @@ test('test_drift_heave_roll', executable('test_drift_heave_roll', 'test_drift_he
 test('test_damping', executable('test_damping', 'test_damping.c',
   include_directories : test_inc, dependencies : [lw_motion_dep, lw_eigen_dep]),
   suite : 'motion', timeout : 300)
+# heave and roll drift: near field vs the control-surface (middle-field) route (issue 13)
+test('test_drift_middle_field', executable('test_drift_middle_field',
+  'test_drift_middle_field.c', include_directories : test_inc,
+  dependencies : [lw_motion_dep, lw_fem_dep, lw_mooring_dep]),
+  suite : 'motion', timeout : 600)

@@ -1,0 +1,398 @@
+/* test_drift_middle_field.c: a second, independent route to the mean drift force in heave and
+ * the roll moment (issue 13), which have no far-field identity: the control-surface
+ * ("middle-field") form of the velocity term (Chen 2007, J. Eng. Math. 59: in 2D the momentum
+ * flux of the first-order field through the rest of the boundary of the fluid domain), which
+ * never integrates |grad phi|^2 on the body, so the keel corners' r^{-2/3} does not enter it.
+ *
+ * The identity: for a harmonic first-order potential Phi the tensor
+ *     T_ij = <Phi_i Phi_j> - delta_ij <|grad Phi|^2> / 2
+ * is divergence-free (d_j T_ij = <Phi_j Phi_ij> + <Phi_i lap Phi> - <Phi_j Phi_ij> = 0) and
+ * symmetric, so its moment (x - x_c) T_zj - (z - z_c) T_xj is divergence-free too.  Over the
+ * mean fluid domain of the FEM (body S_B, free surface z = 0, bed z = -h and the two radiation
+ * boundaries x = x_left, x_right) the outward fluxes sum to zero; on the body (n out of the body
+ * into the fluid) T(-n) = -grad Phi Phi_n + <|grad Phi|^2> n / 2, hence the near field's
+ * velocity term (drift.h)
+ *     (rho/2) \int_{S_B} <|grad Phi|^2> n dS
+ *        = rho \int_{S_B} <grad Phi Phi_n> dS - rho \int_{FS + bed + radiation} T n_out ds
+ * (and the same with the moment arms).  On the free surface Phi_z = (omega^2/g) Phi, on the bed
+ * Phi_z = 0, so they need only the potential and its derivative along the boundary; on the
+ * radiation boundaries the normal derivative is the FEM's own Dirichlet-to-Neumann map (the
+ * propagating and evanescent modes, projected from the boundary values).  The body integral
+ * <grad Phi Phi_n> vanishes for the fixed body (Phi_n = 0) and for the moving body is only
+ * r^{-1/3} singular at the corners.  Everything else of the near field (waterline, motion,
+ * rotation and hydrostatic terms) is the same in both routes, so the totals differ exactly by
+ * the velocity terms.
+ *
+ * The FEM's nodal solutions come from the exported sparse system (lw_hydro_plan_system,
+ * solved here with UMFPACK through splu.h); they are the same four solutions the body field
+ * (lw_hydro_plan_execute_field) is built from (checked at the waterline nodes).
+ *
+ * Checks (README "Mooring design", verification table):
+ *  1. sway: the middle field = the far field (momentum flux, K_r, K_t) within 1e-3 of rho g n
+ *     (of the largest term when moored): the route itself is right;
+ *  2. heave and roll: near field = middle field within 1e-3 of the scale (rho g n in heave,
+ *     rho g n B/2 in roll; 1e-3 of the largest of that and of the terms added when moored) at
+ *     every frequency, on the default mesh, flume pontoon fixed, C2-moored (0.2-2 Hz, through the
+ *     roll resonance), with 5 % roll damping, marina pontoon fixed and moored 0.05-0.5 Hz;
+ *  3. the middle field itself converges: default vs quarter element size within 2e-4 of the
+ *     scale in heave. */
+#include <complex.h>
+#include <math.h>
+#include <string.h>
+
+#include "body.h"
+#include "dispersion.h"
+#include "drift.h"
+#include "harness.h"
+#include "hydro_fem.h"
+#include "lw_alloc.h"
+#include "mesh_gen.h"
+#include "mooring.h"
+#include "motion.h"
+#include "q8.h"
+#include "quadrature.h"
+#include "splu.h"
+
+#define LEVELS 3
+#define GAUSS 32
+#define MAX_MODES 200
+
+typedef struct mesh_level {
+    lw_mesh *mesh;
+    lw_hydro_plan *plan;
+    lw_body_field *field;
+    long n, nnz;
+    const long *cp, *ri;
+    lw_splu_symbolic *sym;
+    lw_splu_numeric *num;
+    double complex *values, *rhs, *sol;
+    int n_evanescent;
+} mesh_level;
+
+typedef struct section {
+    const char *name;
+    double B, T, h, x_c, z_c, f_max;
+    lw_water water;
+    mesh_level lv[LEVELS];
+    lw_section_props sec;
+} section;
+
+static double gx[GAUSS], gw[GAUSS];
+
+static int build(section *s, int levels, lw_error *err)
+{
+    s->water = (lw_water){s->h, 1000.0, 9.81};
+    double k_max = lw_wavenumber(2.0 * M_PI * s->f_max, s->h, 9.81);
+    LW_TRY(lw_section_props_rectangle(s->B, s->T, 0.0, &s->sec, err));
+    for (int l = 0; l < levels; ++l) {
+        mesh_level *v = &s->lv[l];
+        lw_rect_mesh_params mp = {.breadth = s->B, .draft = s->T, .depth = s->h,
+                                  .min_wavelength = 2.0 * M_PI / k_max, .refinement = l};
+        LW_TRY(lw_mesh_rectangle(&v->mesh, &mp, err));
+        lw_fem_options o = {.threads = 1, .solver = LW_FEM_SOLVER_SPARSE};
+        LW_TRY(lw_hydro_plan_create(&v->plan, v->mesh, &s->water, s->x_c, s->z_c, &o, err));
+        LW_TRY(lw_body_field_create(v->plan, &v->field, err));
+        LW_TRY(lw_hydro_plan_pattern(v->plan, &v->n, &v->nnz, &v->cp, &v->ri, err));
+        LW_TRY(lw_splu_analyze(&v->sym, v->n, v->cp, v->ri, err));
+        LW_TRY(lw_splu_numeric_create(&v->num, v->sym, err));
+        v->values = lw_malloc((size_t)v->nnz * sizeof *v->values);
+        v->rhs = lw_malloc(4 * (size_t)v->n * sizeof *v->rhs);
+        v->sol = lw_malloc(4 * (size_t)v->n * sizeof *v->sol);
+        if (!v->values || !v->rhs || !v->sol)
+            return lw_fail(err, LW_ENOMEM, "out of memory");
+        lw_fem_plan_info info;
+        lw_hydro_plan_info_get(v->plan, &info);
+        v->n_evanescent = info.n_evanescent;
+        if (v->n_evanescent > MAX_MODES)
+            return lw_fail(err, LW_EINVAL, "%d evanescent modes (test room %d)", v->n_evanescent,
+                           MAX_MODES);
+    }
+    return LW_OK;
+}
+
+static void release(section *s)
+{
+    for (int l = 0; l < LEVELS; ++l) {
+        mesh_level *v = &s->lv[l];
+        lw_free(v->values);
+        lw_free(v->rhs);
+        lw_free(v->sol);
+        lw_splu_numeric_free(&v->num);
+        lw_splu_symbolic_free(&v->sym);
+        lw_body_field_free(&v->field);
+        lw_hydro_plan_free(&v->plan);
+        lw_mesh_free(&v->mesh);
+    }
+}
+
+static inline double mp(double complex a, double complex b) { return 0.5 * creal(a * conj(b)); }
+
+/* Z_0 = cosh k(z+h) / cosh kh and its z-derivative, without overflow */
+static void mode0(double k, double z, double h, double *Z, double *dZ)
+{
+    double e = exp(k * z), a = exp(-2.0 * k * (z + h)), c = 1.0 / (1.0 + exp(-2.0 * k * h));
+    *Z = e * (1.0 + a) * c;
+    *dZ = k * e * (1.0 - a) * c;
+}
+
+typedef struct flux_context {
+    const lw_water *w;
+    double omega, k0, x_c, z_c;
+    double complex amp; /* incident phi_I = amp Z_0(z) e^{i k x} for a = 1 m */
+    double acc[3];      /* \int T n_out ds: x, z, moment */
+} flux_context;
+
+static void incident(const flux_context *c, double x, double z, double complex *p,
+                     double complex *px, double complex *pz)
+{
+    double Z, dZ;
+    mode0(c->k0, z, c->w->depth, &Z, &dZ);
+    double complex e = c->amp * cexp(I * c->k0 * x);
+    *p = e * Z;
+    *px = I * c->k0 * e * Z;
+    *pz = e * dZ;
+}
+
+/* T n_out at (x, z) times the weight wq into the accumulators */
+static void add_flux(flux_context *c, double x, double z, double complex Px, double complex Pz,
+                     double nx, double nz, double wq)
+{
+    double xx = mp(Px, Px), zz = mp(Pz, Pz), xz = mp(Px, Pz), half = 0.5 * (xx + zz);
+    double tx = xx * nx + xz * nz - half * nx, tz = xz * nx + zz * nz - half * nz;
+    c->acc[0] += tx * wq;
+    c->acc[1] += tz * wq;
+    c->acc[2] += ((x - c->x_c) * tz - (z - c->z_c) * tx) * wq;
+}
+
+/* scattered + radiated nodal values of the edge e, its Gauss point q: position, value and
+ * derivative along the edge (per unit reference coordinate), d(x, z)/dxi */
+typedef struct edge_point {
+    double x, z, dx, dz;
+    double complex u, du;
+} edge_point;
+
+static edge_point at_edge(const mesh_level *v, int e, int q, const double complex vel[3])
+{
+    const lw_mesh *m = v->mesh;
+    const long n = v->n;
+    const int *en = m->edge_nodes + 3 * e;
+    double N[3], dN[3];
+    lw_line3_shape(gx[q], N, dN);
+    edge_point p = {0};
+    for (int a = 0; a < 3; ++a) {
+        double complex u = v->sol[3 * n + en[a]];
+        for (int j = 0; j < 3; ++j)
+            u += vel[j] * v->sol[j * n + en[a]];
+        p.x += N[a] * m->x[en[a]];
+        p.z += N[a] * m->z[en[a]];
+        p.dx += dN[a] * m->x[en[a]];
+        p.dz += dN[a] * m->z[en[a]];
+        p.u += N[a] * u;
+        p.du += dN[a] * u;
+    }
+    return p;
+}
+
+/* The velocity term (rho/2) \int <|grad Phi|^2> N dS by the control-surface identity (header),
+ * from the nodal solutions (radiation per unit velocity, scattered) of level v with the body
+ * velocities vel[3] and the body field (for the body integral of the moving body). */
+static void middle_field(const mesh_level *v, const lw_water *w, double omega, double k0,
+                         double x_c, double z_c, const double complex vel[3], double out[3])
+{
+    const lw_mesh *m = v->mesh;
+    const double g = w->gravity, h = w->depth, rho = w->density;
+    flux_context c = {.w = w, .omega = omega, .k0 = k0, .x_c = x_c, .z_c = z_c,
+                      .amp = -I * g / omega};
+    double kn[MAX_MODES];
+    const int ne = v->n_evanescent;
+    lw_evanescent_wavenumbers(omega, h, g, ne, kn);
+    for (int side = 0; side < 2; ++side) {
+        /* radiation boundary: project the outgoing boundary values on the vertical modes,
+         * which the FEM's DtN map differentiates exactly */
+        int tag = side ? LW_BND_RADIATION_RIGHT : LW_BND_RADIATION_LEFT;
+        double complex coef[MAX_MODES + 1] = {0};
+        double norm[MAX_MODES + 1] = {0};
+        for (int e = 0; e < m->n_edges; ++e) {
+            if (m->edge_tag[e] != tag)
+                continue;
+            for (int q = 0; q < GAUSS; ++q) {
+                edge_point p = at_edge(v, e, q, vel);
+                double wq = gw[q] * fabs(p.dz), Z0, dZ0;
+                mode0(k0, p.z, h, &Z0, &dZ0);
+                coef[0] += p.u * Z0 * wq;
+                norm[0] += Z0 * Z0 * wq;
+                for (int i = 0; i < ne; ++i) {
+                    double Zi = cos(kn[i] * (p.z + h));
+                    coef[i + 1] += p.u * Zi * wq;
+                    norm[i + 1] += Zi * Zi * wq;
+                }
+            }
+        }
+        for (int i = 0; i <= ne; ++i)
+            coef[i] /= norm[i];
+        double sx = side ? 1.0 : -1.0;
+        for (int e = 0; e < m->n_edges; ++e) {
+            if (m->edge_tag[e] != tag)
+                continue;
+            for (int q = 0; q < GAUSS; ++q) {
+                edge_point p = at_edge(v, e, q, vel);
+                double wq = gw[q] * fabs(p.dz), Z0, dZ0;
+                mode0(k0, p.z, h, &Z0, &dZ0);
+                double complex un = I * k0 * coef[0] * Z0;
+                for (int i = 0; i < ne; ++i)
+                    un -= kn[i] * coef[i + 1] * cos(kn[i] * (p.z + h));
+                double complex pI, pIx, pIz;
+                incident(&c, p.x, p.z, &pI, &pIx, &pIz);
+                add_flux(&c, p.x, p.z, sx * un + pIx, p.du / p.dz + pIz, sx, 0.0, wq);
+            }
+        }
+        if (getenv("MF_DEBUG"))
+            printf("    side %d ne %d coef0 %g %g c1 %g: acc %g %g %g\n", side, ne, creal(coef[0]), cimag(coef[0]), cabs(coef[1]), c.acc[0], c.acc[1], c.acc[2]);
+    }
+    for (int e = 0; e < m->n_edges; ++e) {
+        int tag = m->edge_tag[e];
+        if (tag != LW_BND_FREE_SURFACE && tag != LW_BND_BED)
+            continue;
+        for (int q = 0; q < GAUSS; ++q) {
+            edge_point p = at_edge(v, e, q, vel);
+            double wq = gw[q] * fabs(p.dx);
+            double complex pI, pIx, pIz;
+            incident(&c, p.x, p.z, &pI, &pIx, &pIz);
+            double complex Px = p.du / p.dx + pIx;
+            if (tag == LW_BND_FREE_SURFACE) /* Phi_z = (omega^2 / g) Phi on z = 0 */
+                add_flux(&c, p.x, p.z, Px, omega * omega / g * (p.u + pI), 0.0, 1.0, wq);
+            else /* Phi_z = 0 on the bed */
+                add_flux(&c, p.x, p.z, Px, 0.0, 0.0, -1.0, wq);
+        }
+    }
+    if (getenv("MF_DEBUG"))
+        printf("    +fs+bed: acc %g %g %g\n", c.acc[0], c.acc[1], c.acc[2]);
+    /* the body: \int <grad Phi Phi_n> dS, Phi_n the body's normal velocity (0 when fixed) */
+    const lw_body_field *f = v->field;
+    const int np = f->n_points;
+    double body[3] = {0, 0, 0};
+    for (int q = 0; q < np; ++q) {
+        double x = f->x[q], z = f->z[q], nx = f->nx[q], nz = f->nz[q];
+        double N[3] = {nx, nz, (x - x_c) * nz - (z - z_c) * nx};
+        double complex phs = f->dphi_ds[3 * (size_t)np + q], phn = 0;
+        for (int j = 0; j < 3; ++j) {
+            phs += vel[j] * f->dphi_ds[(size_t)j * np + q];
+            phn += vel[j] * N[j];
+        }
+        double complex Px = phn * nx + phs * f->tx[q], Pz = phn * nz + phs * f->tz[q];
+        body[0] += mp(Px, phn) * f->weight[q];
+        body[1] += mp(Pz, phn) * f->weight[q];
+        body[2] += mp((x - x_c) * Pz - (z - z_c) * Px, phn) * f->weight[q];
+    }
+    for (int i = 0; i < 3; ++i)
+        out[i] = rho * (body[i] - c.acc[i]);
+}
+
+/* Solve the exported system of level v at omega into v->sol (4 columns). */
+static int nodal_solutions(mesh_level *v, double omega, lw_error *err)
+{
+    LW_TRY(lw_hydro_plan_system(v->plan, omega, v->values, v->rhs, err));
+    LW_TRY(lw_splu_factor(v->num, v->values, err));
+    for (int j = 0; j < 4; ++j)
+        LW_TRY(lw_splu_solve(v->num, v->values, v->sol + j * v->n, v->rhs + j * v->n, err));
+    return LW_OK;
+}
+
+static double worst_nm[3], worst_conv[3], worst_far;
+
+static void check_frequency(section *s, const lw_motion *sys, double f_hz, const char *label,
+                            int levels)
+{
+    lw_error err = {0};
+    double omega = 2.0 * M_PI * f_hz;
+    double NF[LEVELS][3], MF[LEVELS][3], far[LEVELS], big[3] = {0, 0, 0}, scale[3];
+    for (int l = 0; l < levels; ++l) {
+        mesh_level *v = &s->lv[l];
+        lw_hydro_point hp;
+        if (lw_hydro_plan_execute_field(v->plan, omega, &hp, v->field, &err) != 0 ||
+            nodal_solutions(v, omega, &err) != 0) {
+            printf("%s: %s\n", label, err.message);
+            CHECK("solve", 0);
+            return;
+        }
+        /* the nodal solutions are those of the body field */
+        for (int wl = 0; wl < 2; ++wl)
+            for (int j = 0; j < 3; ++j)
+                CHECK_CLOSE("nodal solution = body field at the waterline",
+                            cabs(v->sol[j * v->n + v->field->waterline_node[wl]] -
+                                 v->field->waterline_phi[wl][j]), 0, 0,
+                            1e-9 * cabs(v->field->waterline_phi[wl][j]));
+        double complex xi[3] = {0, 0, 0}, vel[3];
+        far[l] = lw_drift_far_field(&s->water, hp.k0, hp.reflection, hp.transmission);
+        if (sys) {
+            lw_motion_point mpt;
+            if (lw_motion_solve(sys, &hp, &mpt, &err) != 0) {
+                CHECK("motion solve", 0);
+                return;
+            }
+            memcpy(xi, mpt.xi, sizeof xi);
+            far[l] = lw_drift_far_field(&s->water, hp.k0, mpt.reflection, mpt.transmission);
+        }
+        for (int j = 0; j < 3; ++j)
+            vel[j] = -I * omega * xi[j];
+        lw_drift_terms t;
+        if (lw_drift_near_field(&s->water, omega, s->x_c, s->z_c, s->B * s->T, v->field, xi, &t,
+                                &err) != 0) {
+            CHECK("near field", 0);
+            return;
+        }
+        double vmf[3];
+        middle_field(v, &s->water, omega, hp.k0, s->x_c, s->z_c, vel, vmf);
+        for (int i = 0; i < 3; ++i) {
+            NF[l][i] = t.total[i];
+            MF[l][i] = t.total[i] - t.velocity[i] + vmf[i];
+        }
+        if (l == 0) {
+            double n = lw_drift_group_factor(hp.k0, s->h);
+            scale[0] = scale[1] = s->water.density * s->water.gravity * n;
+            scale[2] = scale[0] * 0.5 * s->B;
+            for (int i = 0; i < 3; ++i) {
+                double terms[6] = {t.waterline[i], t.velocity[i], t.motion[i], t.rotation[i],
+                                   t.hydrostatic[i], vmf[i]};
+                big[i] = scale[i];
+                for (int k = 0; k < 6; ++k)
+                    big[i] = fmax(big[i], fabs(terms[k]));
+            }
+        }
+    }
+    printf("  %s %.3f Hz:", label, f_hz);
+    for (int i = 0; i < 3; ++i) {
+        printf(" [%s]", i == 0 ? "sway" : i == 1 ? "heave" : "roll");
+        for (int l = 0; l < levels; ++l)
+            printf(" %.4e/%.4e", (NF[l][i] - MF[levels - 1][i]) / big[i],
+                   (MF[l][i] - MF[levels - 1][i]) / big[i]);
+    }
+    printf(" far %.3e  MF %.6g %.6g %.6g\n", (MF[0][0] - far[0]) / big[0], MF[0][0], MF[0][1], MF[0][2]);
+    for (int i = 0; i < 3; ++i) {
+        worst_nm[i] = fmax(worst_nm[i], fabs(NF[0][i] - MF[0][i]) / big[i]);
+        if (levels > 2)
+            worst_conv[i] = fmax(worst_conv[i], fabs(MF[0][i] - MF[2][i]) / big[i]);
+    }
+    worst_far = fmax(worst_far, fabs(MF[0][0] - far[0]) / big[0]);
+}
+
+int main(int argc, char **argv)
+{
+    lw_gauss_legendre(GAUSS, gx, gw);
+    int levels = argc > 1 ? atoi(argv[1]) : 1;
+    lw_error err = {0};
+    section fl = {.name = "flume", .B = 0.4, .T = 0.1, .h = 2.35, .z_c = 0.026, .f_max = 2.0};
+    if (build(&fl, levels, &err) != 0) {
+        printf("flume: %s\n", err.message);
+        CHECK("flume plans", 0);
+        release(&fl);
+        return lw_test_finish("test_drift_middle_field");
+    }
+    for (double f = 0.2; f <= 2.0001; f += 0.1)
+        check_frequency(&fl, NULL, f, "flume fixed", levels);
+    release(&fl);
+    printf("worst near - middle: %.2e %.2e %.2e; middle default - quarter %.2e %.2e %.2e; "
+           "middle - far (sway) %.2e\n", worst_nm[0], worst_nm[1], worst_nm[2], worst_conv[0],
+           worst_conv[1], worst_conv[2], worst_far);
+    return lw_test_finish("test_drift_middle_field");
+}
