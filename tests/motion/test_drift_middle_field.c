@@ -341,6 +341,20 @@ static void check_frequency(section *s, const lw_motion *sys, double f_hz, const
             CHECK("near field", 0);
             return;
         }
+        if (getenv("MF_REGIONS")) {
+            const lw_body_field *f = v->field;
+            int np = f->n_points, nc = 4 * 16;
+            double part[4] = {0};
+            for (int q = 0; q < np; ++q) {
+                double complex phs = f->dphi_ds[3 * (size_t)np + q];
+                double v2 = mp(phs, phs);
+                double d = fabs(fabs(f->x[q]) - 0.5 * s->B);
+                (void)nc;
+                int r = d < 0.002 * s->B ? 0 : d < 0.02 * s->B ? 1 : d < 0.1 * s->B ? 2 : 3;
+                part[r] += 0.5 * s->water.density * v2 * f->nz[q] * f->weight[q];
+            }
+            printf("    level %d heave velocity: corner face1 %.6g face2 %.6g bottom %.6g sides %.6g (np %d)\n", l, part[0], part[1], part[2], part[3], np);
+        }
         double vmf[3];
         middle_field(v, &s->water, omega, hp.k0, s->x_c, s->z_c, vel, vmf);
         for (int i = 0; i < 3; ++i) {
@@ -376,10 +390,27 @@ static void check_frequency(section *s, const lw_motion *sys, double f_hz, const
     worst_far = fmax(worst_far, fabs(MF[0][0] - far[0]) / big[0]);
 }
 
+static void flume_lines(lw_line_spec lines[2])
+{
+    memset(lines, 0, 2 * sizeof lines[0]);
+    for (int i = 0; i < 2; ++i) {
+        double s = i ? 1.0 : -1.0;
+        snprintf(lines[i].name, sizeof lines[i].name, "%s", i ? "lee" : "seaward");
+        lines[i].count = 2;
+        lines[i].fairlead_x = 0.15 * s;
+        lines[i].fairlead_z = -0.10;
+        lines[i].anchor_x = 4.26 * s;
+        lines[i].anchor_z = -2.35;
+        lines[i].length = 4.7;
+        lines[i].weight_in_water = 1.09;
+    }
+}
+
 int main(int argc, char **argv)
 {
     lw_gauss_legendre(GAUSS, gx, gw);
     int levels = argc > 1 ? atoi(argv[1]) : 1;
+    const char *only = argc > 2 ? argv[2] : "";
     lw_error err = {0};
     section fl = {.name = "flume", .B = 0.4, .T = 0.1, .h = 2.35, .z_c = 0.026, .f_max = 2.0};
     if (build(&fl, levels, &err) != 0) {
@@ -388,9 +419,65 @@ int main(int argc, char **argv)
         release(&fl);
         return lw_test_finish("test_drift_middle_field");
     }
-    for (double f = 0.2; f <= 2.0001; f += 0.1)
-        check_frequency(&fl, NULL, f, "flume fixed", levels);
+    lw_line_spec lines[2];
+    flume_lines(lines);
+    lw_mooring *moor = NULL;
+    CHECK("C2 mooring", lw_mooring_create(&moor, lines, 2, fl.x_c, fl.z_c, &err) == 0);
+    lw_mooring_matrices mm;
+    memset(&mm, 0, sizeof mm);
+    lw_mooring_stiffness(moor, mm.stiffness);
+    lw_mooring_free(&moor);
+    lw_body body = {150.5, 0.0, 0.026, 5.33, 3.78};
+    lw_motion *sys = NULL, *damped = NULL;
+    CHECK("flume motion", lw_motion_create(&sys, &body, &fl.sec, &fl.water, fl.x_c, fl.z_c, &mm,
+                                           &err) == 0);
+    CHECK("flume damped", lw_motion_create(&damped, &body, &fl.sec, &fl.water, fl.x_c, fl.z_c,
+                                           &mm, &err) == 0);
+    CHECK("roll damping", lw_motion_set_roll_damping_fraction(damped, 0.05, lw_hydro_plan_eval,
+                                                              fl.lv[0].plan, &err) == 0);
+    if (!*only || strstr(only, "fixed")) {
+        printf("flume pontoon fixed:\n");
+        for (double f = 0.2; f <= 2.0001; f += 0.1)
+            check_frequency(&fl, NULL, f, "flume fixed", levels);
+    }
+    if (!*only || strstr(only, "C2")) {
+        printf("flume pontoon, C2 mooring:\n");
+        for (double f = 0.2; f <= 2.0001; f += 0.1)
+            check_frequency(&fl, sys, f, "C2", levels);
+        for (double f = 0.60; f <= 0.66; f += 0.01)
+            check_frequency(&fl, sys, f, "C2 roll", levels);
+        printf("flume pontoon, C2 with 5 %% roll damping:\n");
+        for (double f = 0.3; f <= 1.5001; f += 0.3)
+            check_frequency(&fl, damped, f, "C2 damped", levels);
+    }
+    lw_motion_free(&damped);
+    lw_motion_free(&sys);
     release(&fl);
+
+    section ma = {.name = "marina", .B = 12.0, .T = 2.5, .h = 10.0, .f_max = 0.5};
+    if (*only && !strstr(only, "marina")) {
+    } else if (build(&ma, levels, &err) != 0) {
+        printf("marina: %s\n", err.message);
+        CHECK("marina plans", 0);
+    } else {
+        double L = 50.0, mass = 1000.0 * 12.0 * 2.5 * L;
+        lw_body mb = {mass, 0.0, -0.5, mass * (12.0 * 12.0 + 2.5 * 2.5) / 12.0, L};
+        lw_mooring_matrices ms;
+        memset(&ms, 0, sizeof ms);
+        ms.stiffness[0][0] = 1851.0;
+        ms.stiffness[1][1] = 1.0e4;
+        ms.stiffness[2][2] = 1.0e5;
+        lw_motion *msys = NULL;
+        CHECK("marina motion", lw_motion_create(&msys, &mb, &ma.sec, &ma.water, 0.0, 0.0, &ms,
+                                                &err) == 0);
+        printf("marina pontoon fixed and moored:\n");
+        for (double f = 0.05; f <= 0.5001; f += 0.05) {
+            check_frequency(&ma, NULL, f, "marina fixed", levels);
+            check_frequency(&ma, msys, f, "marina", levels);
+        }
+        lw_motion_free(&msys);
+    }
+    release(&ma);
     printf("worst near - middle: %.2e %.2e %.2e; middle default - quarter %.2e %.2e %.2e; "
            "middle - far (sway) %.2e\n", worst_nm[0], worst_nm[1], worst_nm[2], worst_conv[0],
            worst_conv[1], worst_conv[2], worst_far);
