@@ -1,11 +1,14 @@
 /* mesh_gen.c: structured mesher for a rectangular section (see mesh_gen.h).
  * A tensor grid of x lines (-x_r, -B/2, B/2, x_r) and z lines (-h, -T, 0), with the cells
  * inside the body removed.  Element sizes: s_fs = lambda_min/8 along the free surface (Q8
- * phase error ~ (k s)^4), s_c = min(B, T, s_fs)/200 at the keel corners (the r^{2/3}
- * singularity of the 270-degree corner), growing geometrically by GROWTH away from them
- * up to B/4 under the keel and 0.3 h towards the bed.  The error is governed mostly by
- * GROWTH (the relative resolution around the corners): 1.6 keeps every coefficient within
- * ~0.2 % of the eigenfunction solution (tests/fem).  Each refinement level halves every
+ * phase error ~ (k s)^4), s_c = min(B, T, s_fs)/1000 at the keel corners (the r^{2/3}
+ * singularity of the 270-degree corner; /200 left the near-field heave drift 2.3e-3 of
+ * rho g n off the control-surface route of tests/motion/test_drift_middle_field.c, /1000
+ * brings it within 1e-3, README "Heave and roll near field"), growing geometrically by
+ * GROWTH away from them up to B/4 under the keel and 0.3 h towards the bed.  The error of
+ * the coefficients is governed mostly by GROWTH (the relative resolution around the
+ * corners): 1.6 keeps every coefficient within ~0.2 % of the eigenfunction solution
+ * (tests/fem).  Each refinement level halves every
  * size.  With the condensed solver only the lines reaching the free surface, body and
  * radiation boundaries cost time per frequency; the interior is eliminated once. */
 #include "mesh_gen.h"
@@ -17,7 +20,7 @@
 
 #define GROWTH 1.6          /* size ratio of neighbouring elements */
 #define PER_WAVELENGTH 8.0  /* elements per shortest wavelength on the free surface */
-#define CORNER_FRACTION 0.005/* corner element size / min(B, T, s_fs) */
+#define CORNER_FRACTION 0.001 /* corner element size / min(B, T, s_fs) */
 #define UNDER_FRACTION 0.25 /* largest element under the keel / B */
 #define DEEP_FRACTION 0.3   /* largest element towards the bed / h */
 #define MAX_LINES 4000
