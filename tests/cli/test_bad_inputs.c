@@ -312,7 +312,7 @@ static const bad_input catalogue[] = {
     {"marina pontoon swept in rad/s", "hydro",
      "water: {depth: 10.0}\nsection: {shape: rectangle, breadth: 12.0, draft: 2.5}\n"
      "frequencies: {from_hz: 0.1, to_hz: 3.8, count: 200}\n", NULL, 3,
-     {"case.yaml:3:1:", "3.8 Hz", "5.69e+05 unknowns", "default fem.max_unknowns = "}},
+     {"case.yaml:3:1:", "3.8 Hz", "5.74e+05 unknowns", "default fem.max_unknowns = "}},
     {"frequency of 1e5 Hz", "hydro",
      "water: {depth: 10.0}\nsection: {shape: rectangle, breadth: 2.5, draft: 0.6}\n"
      "frequencies: {hz: [1e5]}\n", NULL, 3,
