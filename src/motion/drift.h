@@ -18,7 +18,9 @@
  *    it has no rotation term.  <a b> = Re(a conj b) / 2 for complex amplitudes (e^{-i omega t}).
  * The far field gives the horizontal force only; the near field gives all three and is the only
  * source of the heave force and roll moment.  Both agree in sway to the FEM's accuracy on the
- * body (tests/motion/test_drift.c). */
+ * body (tests/motion/test_drift.c); heave and roll are checked against the control-surface
+ * ("middle-field") form of the velocity term, which avoids the keel corners
+ * (tests/motion/test_drift_middle_field.c: within 1e-3 on the built-in default mesh). */
 #ifndef LW_DRIFT_H
 #define LW_DRIFT_H
 

@@ -5,7 +5,7 @@
  *     of critical roll damping, and the marina pontoon of issue 13 (B 12 m, T 2.5 m, h 10 m,
  *     50 m module, spring mooring) fixed and moored: the heave force and roll moment on the
  *     default mesh, on the mesh of half the element size and on that of a quarter agree at
- *     every frequency within 1e-3 (roll) and 3e-3 (heave: it converges slowly, see tolerance
+ *     every frequency within 1e-3 (roll) and 2e-3 (heave: it converges slowly, see tolerance
  *     below) of the force scale (rho g n in heave, rho g n B/2 in roll;
  *     for the moving body 1e-3 of the largest of that scale and the terms being added, which
  *     near a motion resonance are many times it and cancel); where the differences do not
@@ -80,11 +80,12 @@ static void release(section *s)
 }
 
 static double worst[2] = {0, 0}; /* heave, roll: |level 0 - level 2| / scale */
-/* Roll meets the 1e-3 of the issue; heave only 3e-3 (measured worst 2.1e-3, converging slowly,
- * by ~0.9 per halving of the elements on the flume pontoon: the keel corners' singular
- * |grad phi|^2 ~ r^{-2/3} on the bottom adds at both corners in heave, where it partly cancels
- * between the weather and lee faces in sway) -- README "Mooring design", verification table. */
-static const double tolerance[2] = {3e-3, 1e-3};
+/* Roll: 1e-3 (measured 3.7e-4).  Heave: 2e-3 (measured 1.27e-3 with the keel-corner elements of
+ * min(B, T, s_fs)/1000; 2.1e-3 with /200): the near field's heave converges slowly (the keel
+ * corners' singular |grad phi|^2 ~ r^{-2/3} on the bottom adds at both corners in heave), so
+ * mesh agreement is no proof of accuracy for it; test_drift_middle_field checks it against an
+ * independent route (within 1e-3 on the default mesh) -- README "Heave and roll near field". */
+static const double tolerance[2] = {2e-3, 1e-3};
 static int not_converging = 0;
 
 /* heave and roll drift at f_hz on every level, fixed (sys NULL) or moored with sys */
