@@ -46,7 +46,6 @@
  * except at the top of each band, where on the default mesh its roll is 3.5e-3 off. */
 #include <complex.h>
 #include <math.h>
-#include <stdlib.h>
 #include <string.h>
 
 #include "body.h"
