@@ -434,6 +434,282 @@ static void bracket(const double *nodes, int n, double x, int *k0, double *w)
     *w = fmin(fmax(*w, 0.0), 1.0);
 }
 
+/* ---- the transfer-function scheme (long-crested climates) ---- */
+typedef struct tf_job {
+    const lw_terminal_params *tp;
+    const lw_downtime_params *dp;
+    const lw_climate *climate;
+    const lw_terminal_hull *hull;
+    double K[3][3];
+    lw_downtime_result *r;
+    const double *amp;     /* [row * grid_n + bin] */
+    const int *first, *last, *row_dir;
+    unsigned *flags;       /* [layout * n_directions + direction] */
+    double duration_s;
+    pthread_mutex_t lock;
+    int next, total, status, done, layouts_total;
+    lw_error err;
+    double cpu_transfer, cpu_rows;
+} tf_job;
+
+static double thread_cpu_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+/* one (length, direction) group: its wave field once, then per crest x shore the transfer
+ * functions and every climate row of that direction */
+static int tf_item(tf_job *job, int item, double *cpu_tf, double *cpu_rows, lw_error *err)
+{
+    const lw_terminal_params *tp = job->tp;
+    lw_downtime_result *r = job->r;
+    int il = item / r->n_directions, dir = item % r->n_directions;
+    double alpha = -r->directions_deg[dir]; /* the seed's angle (terminal.h) */
+    double crest_min = tp->crests[0];
+    for (int c = 1; c < tp->n_crests; ++c)
+        crest_min = fmin(crest_min, tp->crests[c]);
+    double c0 = thread_cpu_s();
+    lw_terminal_group *g = NULL;
+    int st = lw_terminal_group_create(tp, job->hull, tp->lengths[il], crest_min, alpha, r->grid_n,
+                                      r->grid_f_lo, r->grid_df, &g, err);
+    *cpu_tf += thread_cpu_s() - c0;
+    if (st < 0) {
+        lw_error_prefix(err, "downtime: wave field of L_b %g m, direction %g deg: ", tp->lengths[il],
+                        r->directions_deg[dir]);
+        return st;
+    }
+    for (int ic = 0; ic < tp->n_crests && st >= 0; ++ic)
+        for (int is = 0; is < tp->n_shores && st >= 0; ++is) {
+            int l = (il * tp->n_crests + ic) * tp->n_shores + is;
+            const lw_dt_layout *L = &r->layouts[l];
+            lw_terminal_tf *t = NULL;
+            c0 = thread_cpu_s();
+            st = lw_terminal_transfer_create(g, (const double (*)[3])job->K, L->crest, &L->shore,
+                                             r->n_hs_nodes, r->nodes_hs, r->node_tp[dir], &t, err);
+            double c1 = thread_cpu_s();
+            *cpu_tf += c1 - c0;
+            if (st < 0) {
+                lw_error_prefix(err, "downtime: transfer functions of L_b %g m, R_c %g m, "
+                                "direction %g deg: ", L->length, L->crest, r->directions_deg[dir]);
+                break;
+            }
+            unsigned flags = lw_terminal_transfer_flags(t);
+            for (int i = 0; i < r->n_rows && st >= 0; ++i) {
+                if (job->row_dir[i] != dir)
+                    continue;
+                const lw_climate_row *row = &job->climate->rows[i];
+                lw_terminal_moments m;
+                st = lw_terminal_transfer_eval(t, job->amp + (size_t)i * r->grid_n, job->first[i],
+                                               job->last[i], row->hs, row->tp, &m, err);
+                if (st < 0) {
+                    lw_error_prefix(err, "%s:%d: ", job->climate->source, row->line);
+                    break;
+                }
+                flags |= m.flags;
+                lw_dt_response resp;
+                for (int d = 0; d < LW_DT_N_MOTIONS; ++d) {
+                    resp.var1[d] = m.var1[d];
+                    resp.varlf[d] = m.varlf[d];
+                    resp.tz1[d] = m.var1[d] > 0 && m.m2_1[d] > 0 ? 2 * M_PI * sqrt(m.var1[d] / m.m2_1[d]) : 0;
+                    resp.tzlf[d] = m.varlf[d] > 0 && m.m2lf[d] > 0 ? 2 * M_PI * sqrt(m.varlf[d] / m.m2lf[d]) : 0;
+                }
+                lw_dt_evaluate(&r->criteria, &r->loads, job->duration_s, &resp,
+                               &r->rows[(size_t)l * r->n_rows + i]);
+            }
+            *cpu_rows += thread_cpu_s() - c1;
+            job->flags[(size_t)l * r->n_directions + dir] = flags;
+            lw_terminal_transfer_free(&t);
+            if (st >= 0) {
+                pthread_mutex_lock(&job->lock);
+                int done = ++job->done;
+                ++r->terminal_runs;
+                pthread_mutex_unlock(&job->lock);
+                if (job->dp->progress)
+                    job->dp->progress(job->dp->progress_user, done, job->layouts_total);
+            }
+        }
+    lw_terminal_group_free(&g);
+    return st;
+}
+
+static void *tf_worker(void *arg)
+{
+    tf_job *job = arg;
+    double cpu_tf = 0, cpu_rows = 0;
+    for (;;) {
+        pthread_mutex_lock(&job->lock);
+        int item = job->status < 0 ? job->total : job->next++;
+        pthread_mutex_unlock(&job->lock);
+        if (item >= job->total)
+            break;
+        lw_error err;
+        lw_error_clear(&err);
+        int st = tf_item(job, item, &cpu_tf, &cpu_rows, &err);
+        if (st < 0) {
+            pthread_mutex_lock(&job->lock);
+            if (job->status >= 0) {
+                job->status = st;
+                job->err = err;
+            }
+            pthread_mutex_unlock(&job->lock);
+        }
+    }
+    pthread_mutex_lock(&job->lock);
+    job->cpu_transfer += cpu_tf;
+    job->cpu_rows += cpu_rows;
+    pthread_mutex_unlock(&job->lock);
+    return NULL;
+}
+
+/* the grid: the terminal's bin width at the table's longest peak period, from its lowest
+ * band edge to the highest (at most LW_DT_MAX_GRID bins, widened beyond) */
+static void tf_grid(const lw_sea_state *sea, double tp_lo, double tp_hi, int *n, double *f_lo,
+                    double *df)
+{
+    double fp = 1.0 / tp_hi;
+    *f_lo = sea->f_min_over_fp * fp;
+    *df = (sea->f_max_over_fp - sea->f_min_over_fp) * fp / sea->n_frequencies;
+    double f_hi = sea->f_max_over_fp / tp_lo;
+    *n = (int)ceil((f_hi - *f_lo) / *df - 1e-6);
+    if (*n < 2)
+        *n = 2;
+    if (*n > LW_DT_MAX_GRID) {
+        *n = LW_DT_MAX_GRID;
+        *df = (f_hi - *f_lo) / *n;
+    }
+}
+
+static int run_transfer_scheme(const lw_terminal_params *tp, const lw_downtime_params *dp,
+                               const lw_climate *climate, const lw_terminal_hull *hull,
+                               lw_downtime_result *r, lw_error *err)
+{
+    int n_rows = r->n_rows, status = LW_OK;
+    double tp_lo = INFINITY, tp_hi = -INFINITY;
+    double wsum[LW_DT_MAX_DIRECTIONS] = {0}, tsum[LW_DT_MAX_DIRECTIONS] = {0};
+    int *row_dir = lw_malloc((size_t)n_rows * 3 * sizeof *row_dir);
+    double *amp = NULL;
+    unsigned *flags = NULL;
+    if (!row_dir)
+        return lw_fail(err, LW_ENOMEM, "downtime: out of memory");
+    int *first = row_dir + n_rows, *last = row_dir + 2 * n_rows;
+    for (int i = 0; i < n_rows; ++i) {
+        const lw_climate_row *row = &climate->rows[i];
+        int d = 0;
+        while (r->directions_deg[d] != row->direction_deg)
+            d++;
+        row_dir[i] = d;
+        tp_lo = fmin(tp_lo, row->tp);
+        tp_hi = fmax(tp_hi, row->tp);
+        /* the H_s nodes' peak period: the direction's mean, weighted by probability (equal
+         * weights when its rows have none) */
+        wsum[d] += row->probability;
+        tsum[d] += row->probability * row->tp;
+    }
+    for (int d = 0; d < r->n_directions; ++d) {
+        if (wsum[d] > 0)
+            r->node_tp[d] = tsum[d] / wsum[d];
+        else {
+            double s = 0;
+            int c = 0;
+            for (int i = 0; i < n_rows; ++i)
+                if (row_dir[i] == d)
+                    s += climate->rows[i].tp, ++c;
+            r->node_tp[d] = s / c;
+        }
+    }
+    tf_grid(&tp->sea, tp_lo, tp_hi, &r->grid_n, &r->grid_f_lo, &r->grid_df);
+    amp = lw_malloc((size_t)n_rows * r->grid_n * sizeof *amp);
+    flags = lw_calloc((size_t)r->n_layouts * r->n_directions, sizeof *flags);
+    if (!amp || !flags) {
+        status = lw_fail(err, LW_ENOMEM, "downtime: out of memory (%d rows x %d bins)", n_rows,
+                         r->grid_n);
+        goto done;
+    }
+    /* the rows' spectra on the grid, once for every layout */
+    for (int i = 0; i < n_rows; ++i) {
+        lw_sea_state sea = tp->sea;
+        sea.hs = climate->rows[i].hs;
+        sea.tp = climate->rows[i].tp;
+        if (!(sea.hs > 0)) {
+            memset(amp + (size_t)i * r->grid_n, 0, (size_t)r->grid_n * sizeof *amp);
+            first[i] = last[i] = 0;
+            continue;
+        }
+        status = lw_terminal_grid_amplitudes(&sea, r->grid_n, r->grid_f_lo, r->grid_df,
+                                             amp + (size_t)i * r->grid_n, &first[i], &last[i], err);
+        if (status < 0) {
+            lw_error_prefix(err, "%s:%d: ", climate->source, climate->rows[i].line);
+            goto done;
+        }
+    }
+    tf_job job;
+    memset(&job, 0, sizeof job);
+    job.tp = tp;
+    job.dp = dp;
+    job.climate = climate;
+    job.hull = hull;
+    job.r = r;
+    job.amp = amp;
+    job.first = first;
+    job.last = last;
+    job.row_dir = row_dir;
+    job.flags = flags;
+    job.duration_s = dp->duration_h * 3600.0;
+    job.total = tp->n_lengths * r->n_directions;
+    job.layouts_total = r->n_layouts * r->n_directions;
+    {
+        lw_terminal_mooring moor;
+        status = lw_terminal_mooring_create(&moor, &tp->ship, &tp->mooring, err);
+        if (status >= 0)
+            status = lw_terminal_mooring_stiffness(&moor, job.K, err);
+        if (status < 0)
+            goto done;
+    }
+    lw_error_clear(&job.err);
+    pthread_mutex_init(&job.lock, NULL);
+    int nt = tp->threads > 0 ? tp->threads : 2;
+    if (nt > job.total)
+        nt = job.total;
+    pthread_t th[64];
+    int started = 0;
+    for (int t = 1; t < nt; ++t)
+        if (pthread_create(&th[started], NULL, tf_worker, &job) == 0)
+            ++started;
+    tf_worker(&job);
+    for (int t = 0; t < started; ++t)
+        pthread_join(th[t], NULL);
+    pthread_mutex_destroy(&job.lock);
+    r->cpu_transfer = job.cpu_transfer;
+    r->cpu_rows = job.cpu_rows;
+    if (job.status < 0) {
+        if (err)
+            *err = job.err;
+        status = job.status;
+        goto done;
+    }
+    for (int l = 0; l < r->n_layouts; ++l) {
+        lw_dt_layout *L = &r->layouts[l];
+        for (int d = 0; d < r->n_directions; ++d)
+            L->flags |= flags[(size_t)l * r->n_directions + d];
+        for (int i = 0; i < n_rows; ++i) {
+            const lw_dt_row_result *out = &r->rows[(size_t)l * n_rows + i];
+            double pr = climate->rows[i].probability;
+            if (out->exceeded)
+                L->downtime_pct += 100.0 * pr;
+            for (int c = 0; c < LW_DT_MAX_CRITERIA; ++c)
+                if (r->criteria.used[c] && out->ratio[c] > 1.0)
+                    L->exceedance_pct[c] += 100.0 * pr;
+        }
+    }
+done:
+    lw_free(row_dir);
+    lw_free(amp);
+    lw_free(flags);
+    return status;
+}
+
 int lw_downtime_run(const lw_terminal_params *tp_in, const lw_downtime_params *dp,
                     const lw_climate *climate, lw_downtime_result **result, lw_error *err)
 {
@@ -544,6 +820,15 @@ int lw_downtime_run(const lw_terminal_params *tp_in, const lw_downtime_params *d
     status = lw_terminal_hull_create(&hull, tp, err);
     if (status < 0)
         goto done;
+    if (!(dp->s_max > 0)) {
+        /* long-crested: the transfer functions once per layout and direction */
+        r->scheme = LW_DT_SCHEME_TRANSFER;
+        status = run_transfer_scheme(tp, dp, climate, hull, r, err);
+        r->time_terminal = now_s() - t0;
+        r->time_rows = r->cpu_rows;
+        goto done;
+    }
+    r->scheme = LW_DT_SCHEME_NODES;
     run_job job;
     memset(&job, 0, sizeof job);
     job.tp = tp;

@@ -157,7 +157,17 @@ typedef struct lw_downtime_result {
     int hs_nodes_exact;      /* the H_s nodes are the table's own heights */
     double time_terminal, time_rows; /* s */
     int terminal_runs;
+    /* LW_DT_SCHEME_TRANSFER: the transfer functions of each layout x direction on one
+     * frequency grid (terminal.h, lw_terminal_tf); LW_DT_SCHEME_NODES: the node scheme above
+     * (directionally spread climates) */
+    int scheme;
+    int grid_n;                 /* frequency bins of the grid */
+    double grid_f_lo, grid_df;  /* Hz */
+    double node_tp[LW_DT_MAX_DIRECTIONS]; /* per direction: T_p of its H_s nodes, s */
+    double cpu_transfer, cpu_rows; /* thread CPU time, s: building the transfer functions, rows */
 } lw_downtime_result;
+enum { LW_DT_SCHEME_NODES = 0, LW_DT_SCHEME_TRANSFER = 1 };
+#define LW_DT_MAX_GRID 400 /* frequency bins of the transfer functions' grid */
 
 /* Run: hull once, the terminal per layout x direction x node, then every row. */
 int lw_downtime_run(const lw_terminal_params *tp, const lw_downtime_params *dp,

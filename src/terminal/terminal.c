@@ -53,6 +53,8 @@
 #include "linearisation.h"
 #include "lw_alloc.h"
 #include "roll_damping.h"
+#include "setdown.h"
+#include "spectrum.h"
 #include "terminal.h"
 
 #define GRADIENT_STEP 0.05 /* m */
@@ -642,9 +644,23 @@ static void long_slot_eval(const layout_group *g, int s, stencil_parts *out)
 
 /* crest: the crest height the group's field prepares the BEMs with (the transmitted direction's
  * BEM is solved up front only where that crest transmits; elsewhere on first use) */
+static int layout_group_create_with(layout_group *g, const lw_terminal_params *p,
+                                    const lw_terminal_hull *hull, double length, double crest,
+                                    double direction_deg, lw_sea_components *given,
+                                    lw_error *err);
+
 static int layout_group_create(layout_group *g, const lw_terminal_params *p,
                                const lw_terminal_hull *hull, double length, double crest,
                                double direction_deg, lw_error *err)
+{
+    return layout_group_create_with(g, p, hull, length, crest, direction_deg, NULL, err);
+}
+
+/* given: the components to use (adopted, freed with the group); NULL: the sea state's */
+static int layout_group_create_with(layout_group *g, const lw_terminal_params *p,
+                                    const lw_terminal_hull *hull, double length, double crest,
+                                    double direction_deg, lw_sea_components *given,
+                                    lw_error *err)
 {
     memset(g, 0, sizeof *g);
     g->p = p;
@@ -656,7 +672,11 @@ static int layout_group_create(layout_group *g, const lw_terminal_params *p,
     const lw_water *w = &p->water;
     int ns = hull->n_strips, status;
     long_key *keys = NULL;
-    status = lw_sea_components_create(&g->comps, &g->sea, w->depth, w->gravity, err);
+    if (given) {
+        g->comps = given;
+        status = LW_OK;
+    } else
+        status = lw_sea_components_create(&g->comps, &g->sea, w->depth, w->gravity, err);
     if (status < 0)
         goto fail;
     const lw_sea_components *comps = g->comps;
@@ -1418,5 +1438,634 @@ fail:
     lw_free(F);
     lw_terminal_hull_free(&hull);
     lw_terminal_result_free(&r);
+    return status;
+}
+
+/* ---- transfer functions once per layout (terminal.h; issue 17) ---- */
+struct lw_terminal_group {
+    layout_group g;
+    int n;           /* grid bins */
+    double f_lo, df; /* Hz */
+};
+
+/* the grid as first-order components of unit amplitude, and every pair's bound long wave
+ * per unit amplitudes, in the order and by the formulas of lw_sea_components_create (a
+ * long-crested sea, no cutoff) */
+static int unit_components(const lw_terminal_params *p, double theta, int n, double f_lo,
+                           double df, lw_sea_components **out, lw_error *err)
+{
+    *out = NULL;
+    lw_sea_components *c = lw_calloc(1, sizeof *c);
+    size_t npairs = (size_t)n * (size_t)(n - 1) / 2;
+    if (c) {
+        c->omega = lw_malloc((size_t)n * sizeof *c->omega);
+        c->direction = lw_malloc((size_t)n * sizeof *c->direction);
+        c->amplitude = lw_malloc((size_t)n * sizeof *c->amplitude);
+        size_t np = npairs > 0 ? npairs : 1;
+        c->long_omega = lw_malloc(np * sizeof *c->long_omega);
+        c->long_direction = lw_malloc(np * sizeof *c->long_direction);
+        c->long_amplitude = lw_malloc(np * sizeof *c->long_amplitude);
+        c->long_first = lw_malloc(np * sizeof *c->long_first);
+        c->long_second = lw_malloc(np * sizeof *c->long_second);
+    }
+    if (!c || !c->omega || !c->direction || !c->amplitude || !c->long_omega ||
+        !c->long_direction || !c->long_amplitude || !c->long_first || !c->long_second) {
+        lw_sea_components_free(&c);
+        return lw_fail(err, LW_ENOMEM, "terminal transfer: out of memory (%d bins)", n);
+    }
+    const double depth = p->water.depth, grav = p->water.gravity;
+    for (int i = 0; i < n; ++i) {
+        double f = f_lo + (i + 0.5) * df;
+        c->omega[i] = 2.0 * M_PI * f;
+        c->direction[i] = theta;
+        c->amplitude[i] = 1.0;
+    }
+    c->n_first = n;
+    size_t m = 0;
+    for (int a = 0; a < n; ++a)
+        for (int b = 0; b < n; ++b) {
+            if (!(c->omega[a] > c->omega[b]))
+                continue;
+            double kp = lw_wavenumber(c->omega[a], depth, grav);
+            double kq = lw_wavenumber(c->omega[b], depth, grav);
+            double kx = kp * cos(c->direction[a]) - kq * cos(c->direction[b]);
+            double ky = kp * sin(c->direction[a]) - kq * sin(c->direction[b]);
+            if (ky >= -1e-12 * (kp + kq))
+                continue;
+            c->long_omega[m] = c->omega[a] - c->omega[b];
+            c->long_direction[m] = atan2(ky, kx);
+            c->long_amplitude[m] = lw_setdown_transfer(c->omega[a], c->direction[a], c->omega[b],
+                                                       c->direction[b], depth, grav);
+            c->long_first[m] = a;
+            c->long_second[m] = b;
+            ++m;
+        }
+    c->n_long = (int)m;
+    *out = c;
+    return LW_OK;
+}
+
+int lw_terminal_group_create(const lw_terminal_params *p, const lw_terminal_hull *hull,
+                             double length, double crest_min, double direction_deg, int n,
+                             double f_lo, double df, lw_terminal_group **out, lw_error *err)
+{
+    *out = NULL;
+    if (!(n >= 2 && f_lo > 0 && df > 0))
+        return lw_fail(err, LW_EINVAL, "terminal transfer grid: %d bins from %g Hz by %g Hz "
+                       "(need >= 2 bins, f > 0)", n, f_lo, df);
+    if (p->sea.s_max > 0 && p->sea.n_directions > 1)
+        return lw_fail(err, LW_EINVAL, "terminal transfer functions: long-crested seas only "
+                       "(sea_state spreading s_max = %g)", p->sea.s_max);
+    lw_terminal_group *t = lw_calloc(1, sizeof *t);
+    if (!t)
+        return lw_fail(err, LW_ENOMEM, "terminal transfer: out of memory");
+    t->n = n;
+    t->f_lo = f_lo;
+    t->df = df;
+    lw_sea_components *comps = NULL;
+    int st = unit_components(p, -direction_deg * M_PI / 180.0, n, f_lo, df, &comps, err);
+    if (st >= 0)
+        st = layout_group_create_with(&t->g, p, hull, length, crest_min, direction_deg, comps, err);
+    if (st < 0) {
+        lw_free(t);
+        return st;
+    }
+    *out = t;
+    return LW_OK;
+}
+
+void lw_terminal_group_free(lw_terminal_group **g)
+{
+    if (!g || !*g)
+        return;
+    layout_group_free(&(*g)->g);
+    lw_free(*g);
+    *g = NULL;
+}
+
+/* Simpson integral of the spectrum over [a, b], 8 panels (seastate_components.c's bins) */
+static double simpson_variance(const lw_spectrum *s, double a, double b)
+{
+    double h = (b - a) / 8, sum = 0.0;
+    for (int i = 0; i <= 8; ++i) {
+        double w = (i == 0 || i == 8) ? 1.0 : (i % 2 ? 4.0 : 2.0);
+        sum += w * lw_spectrum_density_hz(s, a + i * h);
+    }
+    return sum * h / 3.0;
+}
+
+int lw_terminal_grid_amplitudes(const lw_sea_state *sea, int n, double f_lo, double df,
+                                double *amp, int *first, int *last, lw_error *err)
+{
+    lw_spectrum s;
+    LW_TRY(sea->spectrum == LW_WF_SPECTRUM_JONSWAP
+               ? lw_spectrum_jonswap(&s, sea->hs, sea->tp, sea->gamma, err)
+               : lw_spectrum_pierson_moskowitz(&s, sea->hs, sea->tp, err));
+    double fp = 1.0 / sea->tp;
+    double band_lo = sea->f_min_over_fp * fp, band_hi = sea->f_max_over_fp * fp;
+    double tol = 1e-9 * df; /* a bin edge on the band's edge to rounding is inside */
+    *first = n;
+    *last = 0;
+    for (int i = 0; i < n; ++i) {
+        double f = f_lo + (i + 0.5) * df, a = f - 0.5 * df, b = f + 0.5 * df;
+        double var = 0;
+        if (a >= band_lo - tol && b <= band_hi + tol)
+            var = simpson_variance(&s, a, b);
+        else if (b > band_lo && a < band_hi)
+            var = simpson_variance(&s, fmax(a, band_lo), fmin(b, band_hi));
+        amp[i] = var > 0 ? sqrt(2.0 * var) : 0.0;
+        if (amp[i] > 0) {
+            if (i < *first)
+                *first = i;
+            *last = i + 1;
+        }
+    }
+    if (*first >= *last)
+        *first = *last = 0;
+    return LW_OK;
+}
+
+struct lw_terminal_tf {
+    const lw_terminal_group *grp;
+    const lw_terminal_params *p;
+    int n, n_nodes;
+    double node_hs[LW_TERMINAL_MAX_NODES], node_tp;
+    double theta;
+    field coef;           /* the layout's T, K_r and flags for a sea state */
+    lw_roll_damping roll;
+    double *omega;        /* [n] rad/s */
+    double complex *h3;   /* [j * 6 + d]: H_0's roll column */
+    double complex *xi0;  /* [((k * n + j) * 4 + part) * 6 + d]: H_0 F_part per unit amplitude */
+    double *R;            /* [(k * npairs + pair) * 12 + d]: R_jq (d < 6) and with mu^2 (6 + d) */
+    size_t npairs;
+    unsigned flags;
+};
+
+void lw_terminal_transfer_free(lw_terminal_tf **t)
+{
+    if (!t || !*t)
+        return;
+    lw_wavefield_free(&(*t)->coef.wf);
+    lw_free((*t)->omega);
+    lw_free((*t)->h3);
+    lw_free((*t)->xi0);
+    lw_free((*t)->R);
+    lw_free(*t);
+    *t = NULL;
+}
+
+unsigned lw_terminal_transfer_flags(const lw_terminal_tf *t) { return t->flags; }
+
+/* part (0 d, 1 X, 2 d', 3 X') of the stencil as a local wave (stencil_combine's differences) */
+static void stencil_part(const stencil_parts *sp, int part, lw_local_wave *out)
+{
+    const double d = GRADIENT_STEP;
+    out->eta = sp->v[0][part];
+    out->eta_x = (sp->v[1][part] - sp->v[2][part]) / (2 * d);
+    out->eta_y = (sp->v[3][part] - sp->v[4][part]) / (2 * d);
+    out->eta_xx = (sp->v[1][part] - 2.0 * out->eta + sp->v[2][part]) / (d * d);
+}
+
+/* the open sea's parts: 0 the incident wave, 2 its coast image (K_r = 1), 1 and 3 none */
+static void open_part(double k, double theta, double x, double y, int part, lw_local_wave *out)
+{
+    memset(out, 0, sizeof *out);
+    if (part == 1 || part == 3)
+        return;
+    double cx = cos(theta), sy = sin(theta);
+    double sgn = part == 0 ? 1.0 : -1.0;
+    double complex e = cexp(I * k * (x * cx + sgn * y * sy));
+    out->eta = e;
+    out->eta_x = I * k * cx * e;
+    out->eta_y = sgn * I * k * sy * e;
+    out->eta_xx = -k * k * cx * cx * e;
+}
+
+/* the stochastic roll linearisation of group_layout for one sea state, with the rank-one
+ * update of H_0 (Sherman-Morrison): xi = xi_0 + h_3 z xi_0,3 / (1 - z h_33), z = i omega dB,
+ * dB = roll_linear omega + roll_equivalent; fills the variances and second moments of the six
+ * motions and the converged roll_linear, roll_equivalent */
+static int roll_solve(const lw_terminal_tf *t, const double complex *xi0c, const double *amp,
+                      int first, int last, double var[6], double m2[6], double *lin_out,
+                      double *eq_out, lw_error *err)
+{
+    lw_lin_iteration it;
+    lw_lin_iteration_init(&it, 1, NULL, 0, 0);
+    double lin, quad, eq;
+    lw_roll_damping_coefficients(&t->roll, 0.0, &lin, &quad);
+    for (;;) {
+        eq = it.damping[0];
+        double var_rate = 0, var_roll = 0;
+        for (int j = first; j < last; ++j) {
+            double om = t->omega[j];
+            double complex z = I * om * (lin * om + eq);
+            double complex x3 = amp[j] * xi0c[6 * j + 3] / (1.0 - z * t->h3[6 * j + 3]);
+            double x2 = 0.5 * creal(x3 * conj(x3));
+            var_roll += x2;
+            var_rate += om * om * x2;
+        }
+        double sigma_rate = sqrt(var_rate), lin_next, target;
+        lw_roll_damping_coefficients(&t->roll, 2.0 * sqrt(var_roll), &lin_next, &quad);
+        target = lw_lin_stochastic_damping(quad, sigma_rate);
+        int step = lw_lin_iteration_step(&it, &sigma_rate, &target, err);
+        if (step < 0) {
+            lw_error_prefix(err, "roll damping: ");
+            return step;
+        }
+        if (step == 1)
+            break;
+        lin = lin_next;
+    }
+    const double deg = 180.0 / M_PI;
+    for (int d = 0; d < 6; ++d)
+        var[d] = m2[d] = 0;
+    for (int j = first; j < last; ++j) {
+        double om = t->omega[j];
+        double complex z = I * om * (lin * om + eq);
+        const double complex *x0 = xi0c + 6 * j, *h = t->h3 + 6 * j;
+        double complex s = z * x0[3] / (1.0 - z * h[3]);
+        for (int d = 0; d < 6; ++d) {
+            double complex x = amp[j] * (x0[d] + h[d] * s);
+            double sc = d >= 3 ? deg : 1.0;
+            double v = 0.5 * creal(x * conj(x)) * sc * sc;
+            var[d] += v;
+            m2[d] += v * om * om;
+        }
+    }
+    *lin_out = lin;
+    *eq_out = eq;
+    return LW_OK;
+}
+
+/* xi_0 of the sea state's field: sum of the parts with (1, T, K_r, K_r T) */
+static void combine_parts(const lw_terminal_tf *t, int k, double complex T, double kr,
+                          int first, int last, double complex *xi0c)
+{
+    const double complex c[4] = {1.0, T, kr, kr * T};
+    for (int j = first; j < last; ++j) {
+        const double complex *x = t->xi0 + ((size_t)k * t->n + j) * 24;
+        for (int d = 0; d < 6; ++d)
+            xi0c[6 * j + d] = c[0] * x[d] + c[1] * x[6 + d] + c[2] * x[12 + d] + c[3] * x[18 + d];
+    }
+}
+
+/* node k of a transfer: the parts' first-order transfer with the node's across-ship
+ * wavenumbers, its roll linearisation, the pairs' low-frequency response */
+static int transfer_node(lw_terminal_tf *t, const double stiffness[3][3],
+                         const double complex *H0, int k, lw_error *err)
+{
+    const layout_group *g = &t->grp->g;
+    const lw_terminal_params *p = g->p;
+    const lw_terminal_hull *hull = g->hull;
+    const lw_water *w = &p->water;
+    const lw_sea_components *comps = g->comps;
+    int n = t->n, ns = hull->n_strips, ns1 = ns + 1, nsl = g->n_slots, nl = comps->n_long;
+    double y = p->jetty_distance, x0 = p->ship_x, hs = t->node_hs[k], tp = t->node_tp;
+    int status = LW_OK;
+    lw_local_wave *wf1 = lw_malloc((size_t)n * ns * sizeof *wf1);
+    lw_local_wave *part = lw_malloc((size_t)ns * sizeof *part);
+    lw_local_wave *wfl = lw_malloc((size_t)LONG_WAVE_POINTS * sizeof *wfl);
+    lw_local_wave *wstrip = lw_malloc((size_t)ns * sizeof *wstrip);
+    double *kyr = lw_malloc((size_t)n * ns * sizeof *kyr), *ky = lw_malloc((size_t)ns * sizeof *ky);
+    double *xs = lw_malloc((size_t)ns * sizeof *xs), *amp = lw_malloc((size_t)n * sizeof *amp);
+    double complex *xi0c = lw_malloc((size_t)n * 6 * sizeof *xi0c);
+    double complex *Fslot = lw_malloc((size_t)(nsl > 0 ? nsl : 1) * 6 * sizeof *Fslot);
+    double *slot_eta = lw_malloc((size_t)(nsl > 0 ? nsl : 1) * 2 * sizeof *slot_eta);
+    double complex *Q = lw_malloc(t->npairs * 6 * sizeof *Q);
+    double complex *G = lw_calloc((size_t)n * 2 * 216, sizeof *G); /* [(line * 2 + moment) * 216 + d * 36 + r * 6 + c] */
+    stencil_parts *scratch = lw_malloc((size_t)(LONG_WAVE_POINTS + 1) * sizeof *scratch);
+    if (!wf1 || !part || !wfl || !wstrip || !kyr || !ky || !xs || !amp || !xi0c || !Fslot ||
+        !slot_eta || !Q || !G || !scratch) {
+        status = lw_fail(err, LW_ENOMEM, "terminal transfer: out of memory (%d bins)", n);
+        goto done;
+    }
+    for (int i = 0; i < ns; ++i)
+        xs[i] = x0 + hull->x[i];
+    /* first order: the node's field, its across-ship wavenumbers, the parts' forces */
+    double complex T = 0;
+    double kr = 0;
+    for (int j = 0; j < n; ++j) {
+        lw_wf_coefficients c;
+        status = lw_wavefield_coefficients(t->coef.wf, comps->omega[j], comps->direction[j], hs, tp,
+                                           0, &c, err);
+        if (status < 0)
+            goto done;
+        t->flags |= c.flags;
+        T = c.transmission;
+        kr = c.coast_reflection;
+        if (g->geom)
+            for (int i = 0; i < ns; ++i)
+                stencil_combine(&g->s1[(size_t)j * ns1 + i], c.transmission, c.coast_reflection, 0,
+                                &wf1[(size_t)j * ns + i]);
+        else
+            field_local(&t->coef, &c, ns, xs, y, wf1 + (size_t)j * ns);
+        for (int i = 0; i < ns; ++i) {
+            ky[i] = lw_terminal_across_wavenumber(&wf1[(size_t)j * ns + i], c.wavenumber);
+            kyr[(size_t)j * ns + i] = ky[i] / c.wavenumber;
+        }
+        for (int a = 0; a < 4; ++a) {
+            for (int i = 0; i < ns; ++i) {
+                if (g->geom)
+                    stencil_part(&g->s1[(size_t)j * ns1 + i], a, &part[i]);
+                else
+                    open_part(c.wavenumber, comps->direction[j], xs[i], y, a, &part[i]);
+            }
+            double complex F[6];
+            lw_terminal_strip_forces_ky(hull, w, comps->omega[j], c.wavenumber, part, ky, F);
+            double complex *x = t->xi0 + (((size_t)k * n + j) * 4 + a) * 6;
+            for (int r = 0; r < 6; ++r) {
+                double complex s = 0;
+                for (int q = 0; q < 6; ++q)
+                    s += H0[(size_t)j * 36 + 6 * r + q] * F[q];
+                x[r] = s;
+            }
+        }
+    }
+    /* the node's roll linearisation for the low-frequency receptance */
+    motion_model mm;
+    status = motion_model_init(&mm, p, hull, stiffness, err);
+    if (status < 0)
+        goto done;
+    {
+        lw_sea_state sea = g->sea;
+        sea.hs = hs;
+        sea.tp = tp;
+        int first, last;
+        double var[6], m2[6];
+        status = lw_terminal_grid_amplitudes(&sea, n, t->grp->f_lo, t->grp->df, amp, &first, &last, err);
+        if (status < 0)
+            goto done;
+        combine_parts(t, k, T, kr, 0, n, xi0c);
+        status = roll_solve(t, xi0c, amp, first, last, var, m2, &mm.roll_linear, &mm.roll_equivalent, err);
+        if (status < 0)
+            goto done;
+    }
+    /* long waves per slot (group_layout) */
+    for (int s = 0; s < nsl; ++s) {
+        int m0 = g->slot_first[s];
+        lw_wf_coefficients c;
+        status = lw_wavefield_coefficients(t->coef.wf, comps->long_omega[m0], comps->long_direction[m0],
+                                           hs, tp, 1, &c, err);
+        if (status < 0)
+            goto done;
+        t->flags |= c.flags;
+        if (g->geom) {
+            const stencil_parts *sp = g->sl ? g->sl + (size_t)s * (LONG_WAVE_POINTS + 1) : scratch;
+            if (!g->sl)
+                long_slot_eval(g, s, scratch);
+            for (int q = 0; q < LONG_WAVE_POINTS; ++q)
+                stencil_combine(&sp[q], c.transmission, c.coast_reflection, 0, &wfl[q]);
+        } else
+            field_local(&t->coef, &c, LONG_WAVE_POINTS, g->xl, y, wfl);
+        slot_eta[2 * s + 1] = c.wavenumber;
+        lw_terminal_long_wave_forces(hull, w, comps->long_omega[m0], c.wavenumber, LONG_WAVE_POINTS,
+                                     g->xl[0] - x0, g->xl[1] - g->xl[0], wfl, wstrip, Fslot + 6 * s);
+    }
+    /* pair forces per unit amplitudes: slow drift (Newman) + the released long wave */
+    double dom = 2 * M_PI * t->grp->df;
+    for (int j = 0; j < n; ++j)
+        for (int q = 0; q < j; ++q) {
+            double complex *Qp = Q + 6 * ((size_t)j * (j - 1) / 2 + q);
+            for (int d = 0; d < 6; ++d)
+                Qp[d] = 0;
+            double om_mean = 0.5 * (comps->omega[j] + comps->omega[q]);
+            double k_mean = lw_wavenumber(om_mean, w->depth, w->gravity);
+            double kj = lw_wavenumber(comps->omega[j], w->depth, w->gravity);
+            double kq = lw_wavenumber(comps->omega[q], w->depth, w->gravity);
+            double scale = 2.0;
+            for (int i = 0; i < ns; ++i) {
+                double sj = kyr[(size_t)j * ns + i], sq = kyr[(size_t)q * ns + i];
+                double D = lw_terminal_drift_coefficient(hull, i, om_mean, k_mean, k_mean * sqrt(sj * sq));
+                const lw_local_wave *a = &wf1[(size_t)j * ns + i], *b = &wf1[(size_t)q * ns + i];
+                double complex am = 0.5 * (a->eta - a->eta_y / (I * kj * sj));
+                double complex ap = 0.5 * (a->eta + a->eta_y / (I * kj * sj));
+                double complex bm = 0.5 * (b->eta - b->eta_y / (I * kq * sq));
+                double complex bp = 0.5 * (b->eta + b->eta_y / (I * kq * sq));
+                double complex fy = scale * D * (-am * conj(bm) + ap * conj(bp)) * hull->dx[i];
+                Qp[1] += fy;
+                Qp[5] += hull->x[i] * fy;
+            }
+        }
+    for (int m = 0; m < nl; ++m) {
+        int s = g->long_slot[m];
+        int jp = comps->long_first[m], jq = comps->long_second[m];
+        double kp = lw_wavenumber(comps->omega[jp], w->depth, w->gravity);
+        double kq = lw_wavenumber(comps->omega[jq], w->depth, w->gravity);
+        double complex phase = lw_terminal_release_phase(kp, comps->direction[jp], kq,
+                                                         comps->direction[jq], slot_eta[2 * s + 1],
+                                                         x0, y, p->breakwater.distance_from_coast);
+        double complex *Qp = Q + 6 * ((size_t)jp * (jp - 1) / 2 + jq);
+        for (int d = 0; d < 6; ++d)
+            Qp[d] += Fslot[6 * s + d] * comps->long_amplitude[m] * phase;
+    }
+    /* hat-weighted receptance products on the lines n = 1 .. n - 1 (group_layout's grid) */
+    const double deg = 180.0 / M_PI;
+    int n_lines = n - 1, n_fine = LF_POINTS_PER_LINE * n_lines;
+    double dmu = n_lines * dom / n_fine;
+    for (int tt = 0; tt < n_fine; ++tt) {
+        double mu = 0.5 * dom + (tt + 0.5) * dmu;
+        double u = mu / dom;
+        int n0 = (int)floor(u);
+        double wgt = u - n0;
+        if (n0 < 1)
+            n0 = 1, wgt = 0;
+        int n1_ = n0 + 1 <= n_lines ? n0 + 1 : n_lines;
+        if (n0 > n_lines)
+            n0 = n_lines;
+        double complex H[6][6];
+        for (int c = 0; c < 6; ++c) {
+            double complex e[6] = {0, 0, 0, 0, 0, 0}, col[6];
+            e[c] = 1.0;
+            motion_solve(&mm, mu, e, col);
+            for (int r = 0; r < 6; ++r)
+                H[r][c] = col[r];
+        }
+        for (int d = 0; d < 6; ++d) {
+            double sc = d >= 3 ? deg : 1.0, base = dmu * sc * sc;
+            for (int r = 0; r < 6; ++r)
+                for (int c = 0; c < 6; ++c) {
+                    double complex h = H[d][r] * conj(H[d][c]) * base;
+                    size_t o = (size_t)d * 36 + 6 * r + c;
+                    G[((size_t)n0 * 2 + 0) * 216 + o] += (1 - wgt) * h;
+                    G[((size_t)n0 * 2 + 1) * 216 + o] += (1 - wgt) * h * mu * mu;
+                    G[((size_t)n1_ * 2 + 0) * 216 + o] += wgt * h;
+                    G[((size_t)n1_ * 2 + 1) * 216 + o] += wgt * h * mu * mu;
+                }
+        }
+    }
+    /* R_jq = (1 / (2 domega)) sum_rc Re(Q_r conj(Q_c) G_rc), G Hermitian in (r, c) */
+    for (int j = 1; j < n; ++j)
+        for (int q = 0; q < j; ++q) {
+            size_t pi = (size_t)j * (j - 1) / 2 + q;
+            const double complex *Qp = Q + 6 * pi;
+            double *Rp = t->R + ((size_t)k * t->npairs + pi) * 12;
+            int line = (int)lround((comps->omega[j] - comps->omega[q]) / dom);
+            if (line < 1)
+                line = 1;
+            if (line > n_lines)
+                line = n_lines;
+            for (int mo = 0; mo < 2; ++mo)
+                for (int d = 0; d < 6; ++d) {
+                    const double complex *Gd = G + ((size_t)line * 2 + mo) * 216 + (size_t)d * 36;
+                    double s = 0;
+                    for (int r = 0; r < 6; ++r) {
+                        s += creal(Qp[r] * conj(Qp[r])) * creal(Gd[7 * r]);
+                        for (int c = r + 1; c < 6; ++c)
+                            s += 2.0 * creal(Qp[r] * conj(Qp[c]) * Gd[6 * r + c]);
+                    }
+                    Rp[6 * mo + d] = 0.5 * s / dom;
+                }
+        }
+done:
+    lw_free(wf1);
+    lw_free(part);
+    lw_free(wfl);
+    lw_free(wstrip);
+    lw_free(kyr);
+    lw_free(ky);
+    lw_free(xs);
+    lw_free(amp);
+    lw_free(xi0c);
+    lw_free(Fslot);
+    lw_free(slot_eta);
+    lw_free(Q);
+    lw_free(G);
+    lw_free(scratch);
+    return status;
+}
+
+int lw_terminal_transfer_create(const lw_terminal_group *grp, const double stiffness[3][3],
+                                double crest, const lw_terminal_shore *shore, int n_nodes,
+                                const double *node_hs, double node_tp,
+                                lw_terminal_tf **out, lw_error *err)
+{
+    *out = NULL;
+    if (!(n_nodes >= 1 && n_nodes <= LW_TERMINAL_MAX_NODES))
+        return lw_fail(err, LW_EINVAL, "terminal transfer: %d H_s nodes (1 .. %d)", n_nodes,
+                       LW_TERMINAL_MAX_NODES);
+    for (int k = 0; k < n_nodes; ++k)
+        if (!(node_hs[k] > 0) || (k > 0 && !(node_hs[k] > node_hs[k - 1])))
+            return lw_fail(err, LW_EINVAL, "terminal transfer: H_s nodes must be > 0 and "
+                           "increasing (node %d: %g m)", k, node_hs[k]);
+    const layout_group *g = &grp->g;
+    const lw_terminal_params *p = g->p;
+    const lw_terminal_hull *hull = g->hull;
+    int n = grp->n, status;
+    lw_terminal_tf *t = lw_calloc(1, sizeof *t);
+    double complex *H0 = NULL;
+    if (!t)
+        return lw_fail(err, LW_ENOMEM, "terminal transfer: out of memory");
+    t->grp = grp;
+    t->p = p;
+    t->n = n;
+    t->n_nodes = n_nodes;
+    memcpy(t->node_hs, node_hs, (size_t)n_nodes * sizeof *node_hs);
+    t->node_tp = node_tp;
+    t->theta = g->comps->direction[0];
+    t->npairs = (size_t)n * (n - 1) / 2;
+    status = field_create(&t->coef, p, g->length > 0 ? COEFFICIENT_FIELD_LENGTH : 0.0, crest, shore,
+                          2, err);
+    if (status < 0)
+        goto fail;
+    t->omega = lw_malloc((size_t)n * sizeof *t->omega);
+    t->h3 = lw_malloc((size_t)n * 6 * sizeof *t->h3);
+    t->xi0 = lw_malloc((size_t)n_nodes * n * 24 * sizeof *t->xi0);
+    t->R = lw_malloc((size_t)n_nodes * t->npairs * 12 * sizeof *t->R);
+    H0 = lw_malloc((size_t)n * 36 * sizeof *H0);
+    if (!t->omega || !t->h3 || !t->xi0 || !t->R || !H0) {
+        status = lw_fail(err, LW_ENOMEM, "terminal transfer: out of memory (%d bins, %d nodes)", n,
+                         n_nodes);
+        goto fail;
+    }
+    /* H_0: the receptance with the viscous roll damping's friction part only */
+    motion_model mm;
+    status = motion_model_init(&mm, p, hull, stiffness, err);
+    if (status < 0)
+        goto fail;
+    t->roll = mm.roll;
+    mm.roll_linear = mm.roll_equivalent = 0;
+    for (int j = 0; j < n; ++j) {
+        t->omega[j] = g->comps->omega[j];
+        for (int c = 0; c < 6; ++c) {
+            double complex e[6] = {0, 0, 0, 0, 0, 0}, col[6];
+            e[c] = 1.0;
+            motion_solve(&mm, t->omega[j], e, col);
+            for (int r = 0; r < 6; ++r)
+                H0[(size_t)j * 36 + 6 * r + c] = col[r];
+        }
+        for (int r = 0; r < 6; ++r)
+            t->h3[6 * j + r] = H0[(size_t)j * 36 + 6 * r + 3];
+    }
+    for (int k = 0; k < n_nodes; ++k) {
+        status = transfer_node(t, stiffness, H0, k, err);
+        if (status < 0) {
+            lw_error_prefix(err, "terminal transfer (H_s node %g m, T_p %g s): ", node_hs[k], node_tp);
+            goto fail;
+        }
+    }
+    lw_free(H0);
+    *out = t;
+    return LW_OK;
+fail:
+    lw_free(H0);
+    lw_terminal_transfer_free(&t);
+    return status;
+}
+
+int lw_terminal_transfer_eval(const lw_terminal_tf *t, const double *amp, int first,
+                              int last, double hs, double tp, lw_terminal_moments *out,
+                              lw_error *err)
+{
+    memset(out, 0, sizeof *out);
+    if (first >= last)
+        return LW_OK;
+    lw_wf_coefficients c;
+    LW_TRY(lw_wavefield_coefficients(t->coef.wf, t->omega[first], t->theta, hs, tp, 0, &c, err));
+    out->flags = c.flags;
+    int k0 = 0;
+    double wk = 0;
+    if (t->n_nodes > 1) {
+        while (k0 < t->n_nodes - 2 && hs > t->node_hs[k0 + 1])
+            k0++;
+        wk = (hs - t->node_hs[k0]) / (t->node_hs[k0 + 1] - t->node_hs[k0]);
+        wk = fmin(fmax(wk, 0.0), 1.0);
+    }
+    double complex xi0c[6 * 512], *buf = xi0c;
+    if (t->n > 512) {
+        buf = lw_malloc((size_t)t->n * 6 * sizeof *buf);
+        if (!buf)
+            return lw_fail(err, LW_ENOMEM, "terminal transfer: out of memory");
+    }
+    int status = LW_OK;
+    for (int e = 0; e < 2; ++e) {
+        double we = e ? wk : 1.0 - wk;
+        if (!(we > 0))
+            continue;
+        int k = k0 + e;
+        double var[6], m2[6], lin, eq;
+        combine_parts(t, k, c.transmission, c.coast_reflection, first, last, buf);
+        status = roll_solve(t, buf, amp, first, last, var, m2, &lin, &eq, err);
+        if (status < 0)
+            break;
+        double lf[12] = {0};
+        for (int j = first + 1; j < last; ++j) {
+            double aj = amp[j] * amp[j];
+            const double *Rp = t->R + ((size_t)k * t->npairs + (size_t)j * (j - 1) / 2) * 12;
+            for (int q = first; q < j; ++q) {
+                double wq = aj * amp[q] * amp[q];
+                const double *rq = Rp + 12 * (size_t)q;
+                for (int d = 0; d < 12; ++d)
+                    lf[d] += wq * rq[d];
+            }
+        }
+        for (int d = 0; d < 6; ++d) {
+            out->var1[d] += we * var[d];
+            out->m2_1[d] += we * m2[d];
+            out->varlf[d] += we * lf[d];
+            out->m2lf[d] += we * lf[6 + d];
+        }
+    }
+    if (buf != xi0c)
+        lw_free(buf);
     return status;
 }

@@ -163,6 +163,13 @@ void lw_terminal_section_force(const lw_terminal_hull *hull, int strip, double o
 double lw_terminal_drift_coefficient(const lw_terminal_hull *hull, int strip, double omega,
                                      double k, double ky);
 
+/* The same with the across-ship wavenumber of each strip given (ky[n_strips]; NULL: from each
+ * strip's wave): then linear in the waves, so the force of a sum of wave parts is the sum of
+ * the parts' forces (the transfer functions below split the field so). */
+void lw_terminal_strip_forces_ky(const lw_terminal_hull *hull, const lw_water *water,
+                                 double omega, double k, const lw_local_wave *waves,
+                                 const double *ky, double complex force[6]);
+
 /* Forces (modes 1..6) of a free long wave sampled at n_samples >= 2 points x_first + q spacing
  * along the ship axis (ship axes), interpolated linearly to the strips (scratch: n_strips) and
  * applied with the full strip-theory sectional force (lw_terminal_strip_forces). */
@@ -283,6 +290,69 @@ int lw_terminal_transfer(const lw_terminal_params *p, const lw_terminal_hull *hu
                          double length, double crest, const lw_terminal_shore *shore,
                          double direction_deg, int which, int n, const double *f_hz,
                          double complex *force, lw_error *err);
+
+/* ---- transfer functions once per layout (issue 17: a wave climate of many sea states) ----
+ * lw_terminal_layout recomputes everything for one sea state; a climate of thousands of rows
+ * instead stores, per layout and direction, what does not depend on the sea state, on one
+ * frequency grid of n bins f_j = f_lo + (j + 1/2) df (Hz) shared by every row, and evaluates a
+ * row by quadratures over the stored frequencies (lw_terminal_transfer_eval):
+ *  - first order: per bin the ship's motion transfer xi_0 = H_0(omega) F per unit offshore
+ *    amplitude for each of the four parts of the wave field at the strips, F = F_d + T F_X +
+ *    K_r (F_d' + T F_X') (diffracted, transmitted per unit T, and their coast images: the
+ *    layout group's decomposition), H_0 the 6-mode receptance without the amplitude-dependent
+ *    viscous roll damping, and H_0's roll column; a row takes its own K_t = T(R_c/H_s, xi) and
+ *    coast K_r(H_s, T_p) (frequency-independent for the rubble-mound and impermeable
+ *    breakwaters the terminal takes), and solves the stochastic roll-damping linearisation
+ *    again for its own spectrum (the viscous roll term enters H as a rank-one update of H_0,
+ *    Sherman-Morrison: exact).  What is frozen: the across-ship wavenumber of each strip's
+ *    local wave (it depends on the mix of the parts) is that of the node (below);
+ *  - low frequency: per pair of bins (j > q) the pair's slow-drift (Newman) plus released
+ *    long-wave force per unit amplitudes, Q_jq, and its response variance
+ *    R_jq = (1 / (2 domega)) \int hat_n(mu) |H(mu) Q_jq|^2 dmu on the terminal's line
+ *    interpolation (mu_n = n domega, n = j - q), and the same with mu^2 (for T_z); a row's
+ *    low-frequency variance is sum_{j>q} a_j^2 a_q^2 R_jq.  Q depends on the row's T and K_r
+ *    quadratically through the drift and H on the roll linearisation, so these are computed at
+ *    n_nodes wave heights H_k (sea state (H_k, node_tp)) and a row interpolates linearly in H_s
+ *    between them (held outside).
+ * At a node (H_s = H_k, T_p = node_tp, with the grid of that T_p: f_lo = f_min_over_fp f_p,
+ * df = (f_max_over_fp - f_min_over_fp) f_p / n_frequencies) a row equals lw_terminal_layout to
+ * round-off.  Long-crested seas only (sea.s_max = 0); the long-wave cutoff is not applied
+ * (all pairs kept). */
+#define LW_TERMINAL_MAX_NODES 16
+typedef struct lw_terminal_group lw_terminal_group;       /* a breakwater length x direction */
+typedef struct lw_terminal_tf lw_terminal_tf; /* one layout of a group */
+
+/* The group's wave field (diffraction BEMs and point values) on the grid; direction_deg is
+ * the seed's angle (as lw_terminal_layout); crest_min the lowest crest of its layouts. */
+int lw_terminal_group_create(const lw_terminal_params *p, const lw_terminal_hull *hull,
+                             double length, double crest_min, double direction_deg, int n,
+                             double f_lo, double df, lw_terminal_group **out, lw_error *err);
+void lw_terminal_group_free(lw_terminal_group **g);
+
+int lw_terminal_transfer_create(const lw_terminal_group *g, const double stiffness[3][3],
+                                double crest, const lw_terminal_shore *shore, int n_nodes,
+                                const double *node_hs, double node_tp,
+                                lw_terminal_tf **out, lw_error *err);
+void lw_terminal_transfer_free(lw_terminal_tf **t);
+
+/* A sea state's bin amplitudes on the grid: amp[j] = sqrt(2 \int S df) over bin j within the
+ * components' band [f_min_over_fp, f_max_over_fp] f_p (Simpson, as the terminal's components;
+ * 0 outside); [*first, *last) the bins with energy.  sea: spectrum, gamma, hs, tp. */
+int lw_terminal_grid_amplitudes(const lw_sea_state *sea, int n, double f_lo, double df,
+                                double *amp, int *first, int *last, lw_error *err);
+
+typedef struct lw_terminal_moments {
+    /* first-order and low-frequency variances of the six motions (m^2; roll, pitch, yaw
+     * deg^2) and their second moments (the same times omega^2, rad^2/s^2) */
+    double var1[6], m2_1[6], varlf[6], m2lf[6];
+    unsigned flags; /* the row's wave-field validity warnings (its K_t, K_r) */
+} lw_terminal_moments;
+/* One sea state (hs, tp) of bin amplitudes amp (lw_terminal_grid_amplitudes). */
+int lw_terminal_transfer_eval(const lw_terminal_tf *t, const double *amp, int first,
+                              int last, double hs, double tp, lw_terminal_moments *out,
+                              lw_error *err);
+/* The warning flags of the nodes' runs (first order and long waves). */
+unsigned lw_terminal_transfer_flags(const lw_terminal_tf *t);
 
 /* ---- output ---- */
 /* DIR/transfer.csv, DIR/study.csv, DIR/spectra.csv, DIR/mooring.csv. */

@@ -516,11 +516,18 @@ double lw_terminal_drift_coefficient(const lw_terminal_hull *hull, int strip, do
 void lw_terminal_strip_forces(const lw_terminal_hull *hull, const lw_water *water, double omega,
                               double k, const lw_local_wave *waves, double complex force[6])
 {
+    lw_terminal_strip_forces_ky(hull, water, omega, k, waves, NULL, force);
+}
+
+void lw_terminal_strip_forces_ky(const lw_terminal_hull *hull, const lw_water *water,
+                                 double omega, double k, const lw_local_wave *waves,
+                                 const double *ky_given, double complex force[6])
+{
     for (int m = 0; m < 6; ++m)
         force[m] = 0;
     for (int i = 0; i < hull->n_strips; ++i) {
         const lw_local_wave *w = &waves[i];
-        double ky = lw_terminal_across_wavenumber(w, k);
+        double ky = ky_given ? ky_given[i] : lw_terminal_across_wavenumber(w, k);
         double complex sec[3];
         lw_terminal_section_force(hull, i, omega, k, ky, sec);
         double complex to_coast = 0.5 * (w->eta - w->eta_y / (I * ky));

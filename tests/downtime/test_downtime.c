@@ -403,7 +403,9 @@ static void test_one_row_equals_terminal(void)
     dp.hs_nodes = 2;
     lw_downtime_result *r3 = NULL;
     CHECK("downtime run with H_s nodes", lw_downtime_run(&p, &dp, &c3, &r3, &err) == 0);
-    CHECK("two exact H_s nodes", r3 && r3->n_hs_nodes == 2 && r3->hs_nodes_exact && r3->terminal_runs == 2);
+    /* one set of transfer functions (one layout x direction) holds both H_s nodes */
+    CHECK("two exact H_s nodes", r3 && r3->n_hs_nodes == 2 && r3->hs_nodes_exact &&
+                                     r3->scheme == LW_DT_SCHEME_TRANSFER && r3->terminal_runs == 1);
     for (int k = 0; r3 && k < 2; ++k) {
         lw_terminal_params q = p;
         q.sea.hs = k ? 3.0 : 1.0;
