@@ -587,7 +587,13 @@ static int run_transfer_scheme(const lw_terminal_params *tp, const lw_downtime_p
 {
     int n_rows = r->n_rows, status = LW_OK;
     double tp_lo = INFINITY, tp_hi = -INFINITY;
-    double wsum[LW_DT_MAX_DIRECTIONS] = {0}, tsum[LW_DT_MAX_DIRECTIONS] = {0};
+    double wsum[LW_DT_MAX_DIRECTIONS][LW_DT_MAX_NODES], tsum[LW_DT_MAX_DIRECTIONS][LW_DT_MAX_NODES];
+    int count[LW_DT_MAX_DIRECTIONS][LW_DT_MAX_NODES];
+    double tall[LW_DT_MAX_DIRECTIONS] = {0};
+    int nall[LW_DT_MAX_DIRECTIONS] = {0};
+    memset(wsum, 0, sizeof wsum);
+    memset(tsum, 0, sizeof tsum);
+    memset(count, 0, sizeof count);
     int *row_dir = lw_malloc((size_t)n_rows * 3 * sizeof *row_dir);
     double *amp = NULL;
     unsigned *flags = NULL;
@@ -602,23 +608,22 @@ static int run_transfer_scheme(const lw_terminal_params *tp, const lw_downtime_p
         row_dir[i] = d;
         tp_lo = fmin(tp_lo, row->tp);
         tp_hi = fmax(tp_hi, row->tp);
-        /* the H_s nodes' peak period: the direction's mean, weighted by probability (equal
-         * weights when its rows have none) */
-        wsum[d] += row->probability;
-        tsum[d] += row->probability * row->tp;
+        /* a H_s node's peak period: the mean over the direction's rows nearest to it in H_s,
+         * weighted by probability (the climate's own H_s-T_p ridge, so that the nodes' K_t
+         * span the rows'); without such rows the direction's mean */
+        int k = 0;
+        for (int q = 1; q < r->n_hs_nodes; ++q)
+            if (fabs(row->hs - r->nodes_hs[q]) < fabs(row->hs - r->nodes_hs[k]))
+                k = q;
+        wsum[d][k] += row->probability;
+        tsum[d][k] += row->probability * row->tp;
+        count[d][k]++;
+        tall[d] += row->tp;
+        nall[d]++;
     }
-    for (int d = 0; d < r->n_directions; ++d) {
-        if (wsum[d] > 0)
-            r->node_tp[d] = tsum[d] / wsum[d];
-        else {
-            double s = 0;
-            int c = 0;
-            for (int i = 0; i < n_rows; ++i)
-                if (row_dir[i] == d)
-                    s += climate->rows[i].tp, ++c;
-            r->node_tp[d] = s / c;
-        }
-    }
+    for (int d = 0; d < r->n_directions; ++d)
+        for (int k = 0; k < r->n_hs_nodes; ++k)
+            r->node_tp[d][k] = wsum[d][k] > 0 ? tsum[d][k] / wsum[d][k] : tall[d] / nall[d];
     tf_grid(&tp->sea, tp_lo, tp_hi, &r->grid_n, &r->grid_f_lo, &r->grid_df);
     amp = lw_malloc((size_t)n_rows * r->grid_n * sizeof *amp);
     flags = lw_calloc((size_t)r->n_layouts * r->n_directions, sizeof *flags);

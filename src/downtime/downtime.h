@@ -163,7 +163,9 @@ typedef struct lw_downtime_result {
     int scheme;
     int grid_n;                 /* frequency bins of the grid */
     double grid_f_lo, grid_df;  /* Hz */
-    double node_tp[LW_DT_MAX_DIRECTIONS]; /* per direction: T_p of its H_s nodes, s */
+    /* per direction and H_s node: the node's T_p, s (the probability-weighted mean T_p of the
+     * direction's rows nearest to that H_s node) */
+    double node_tp[LW_DT_MAX_DIRECTIONS][LW_DT_MAX_NODES];
     double cpu_transfer, cpu_rows; /* thread CPU time, s: building the transfer functions, rows */
 } lw_downtime_result;
 enum { LW_DT_SCHEME_NODES = 0, LW_DT_SCHEME_TRANSFER = 1 };

@@ -1589,7 +1589,10 @@ struct lw_terminal_tf {
     const lw_terminal_group *grp;
     const lw_terminal_params *p;
     int n, n_nodes;
-    double node_hs[LW_TERMINAL_MAX_NODES], node_tp;
+    double node_hs[LW_TERMINAL_MAX_NODES], node_tp[LW_TERMINAL_MAX_NODES];
+    double node_u[LW_TERMINAL_MAX_NODES]; /* the interpolation variable: T (open sea: K_r) */
+    int order[LW_TERMINAL_MAX_NODES];     /* nodes by (node_u, node_hs) */
+    int open_sea;
     double theta;
     field coef;           /* the layout's T, K_r and flags for a sea state */
     lw_roll_damping roll;
@@ -1720,10 +1723,10 @@ static int transfer_node(lw_terminal_tf *t, const double stiffness[3][3],
     const lw_water *w = &p->water;
     const lw_sea_components *comps = g->comps;
     int n = t->n, ns = hull->n_strips, ns1 = ns + 1, nsl = g->n_slots, nl = comps->n_long;
-    double y = p->jetty_distance, x0 = p->ship_x, hs = t->node_hs[k], tp = t->node_tp;
+    double y = p->jetty_distance, x0 = p->ship_x, hs = t->node_hs[k], tp = t->node_tp[k];
     int status = LW_OK;
     lw_local_wave *wf1 = lw_malloc((size_t)n * ns * sizeof *wf1);
-    lw_local_wave *part = lw_malloc((size_t)ns * sizeof *part);
+    lw_local_wave *part = lw_malloc((size_t)4 * ns * sizeof *part);
     lw_local_wave *wfl = lw_malloc((size_t)LONG_WAVE_POINTS * sizeof *wfl);
     lw_local_wave *wstrip = lw_malloc((size_t)ns * sizeof *wstrip);
     double *kyr = lw_malloc((size_t)n * ns * sizeof *kyr), *ky = lw_malloc((size_t)ns * sizeof *ky);
@@ -1763,15 +1766,17 @@ static int transfer_node(lw_terminal_tf *t, const double stiffness[3][3],
             ky[i] = lw_terminal_across_wavenumber(&wf1[(size_t)j * ns + i], c.wavenumber);
             kyr[(size_t)j * ns + i] = ky[i] / c.wavenumber;
         }
-        for (int a = 0; a < 4; ++a) {
+        for (int a = 0; a < 4; ++a)
             for (int i = 0; i < ns; ++i) {
                 if (g->geom)
-                    stencil_part(&g->s1[(size_t)j * ns1 + i], a, &part[i]);
+                    stencil_part(&g->s1[(size_t)j * ns1 + i], a, &part[(size_t)a * ns + i]);
                 else
-                    open_part(c.wavenumber, comps->direction[j], xs[i], y, a, &part[i]);
+                    open_part(c.wavenumber, comps->direction[j], xs[i], y, a, &part[(size_t)a * ns + i]);
             }
-            double complex F[6];
-            lw_terminal_strip_forces_ky(hull, w, comps->omega[j], c.wavenumber, part, ky, F);
+        double complex F4[24];
+        lw_terminal_strip_forces_ky(hull, w, comps->omega[j], c.wavenumber, 4, part, ky, F4);
+        for (int a = 0; a < 4; ++a) {
+            const double complex *F = F4 + 6 * a;
             double complex *x = t->xi0 + (((size_t)k * n + j) * 4 + a) * 6;
             for (int r = 0; r < 6; ++r) {
                 double complex s = 0;
@@ -1781,6 +1786,7 @@ static int transfer_node(lw_terminal_tf *t, const double stiffness[3][3],
             }
         }
     }
+    t->node_u[k] = t->open_sea ? kr : creal(T);
     /* the node's roll linearisation for the low-frequency receptance */
     motion_model mm;
     status = motion_model_init(&mm, p, hull, stiffness, err);
@@ -1934,9 +1940,36 @@ done:
     return status;
 }
 
+/* node k before the key (u, hs) */
+static int node_key_less(const lw_terminal_tf *t, int k, double u, double hs)
+{
+    double uk = t->node_u[k], eps = 1e-12 * fmax(fabs(u), 1e-3);
+    return uk < u - eps || (fabs(uk - u) <= eps && t->node_hs[k] < hs);
+}
+
+/* the two nodes bracketing a row of transmission (K_r) u and height hs, and the weight of b */
+static double node_bracket(const lw_terminal_tf *t, double u, double hs, int *a, int *b)
+{
+    if (t->n_nodes == 1) {
+        *a = *b = t->order[0];
+        return 0.0;
+    }
+    int s = 0;
+    while (s < t->n_nodes - 2 && node_key_less(t, t->order[s + 1], u, hs))
+        s++;
+    *a = t->order[s];
+    *b = t->order[s + 1];
+    double ua = t->node_u[*a], ub = t->node_u[*b], w;
+    if (ub - ua > 1e-12 * fmax(fabs(ub), 1e-3))
+        w = (u - ua) / (ub - ua);
+    else
+        w = (hs - t->node_hs[*a]) / (t->node_hs[*b] - t->node_hs[*a]);
+    return fmin(fmax(w, 0.0), 1.0);
+}
+
 int lw_terminal_transfer_create(const lw_terminal_group *grp, const double stiffness[3][3],
                                 double crest, const lw_terminal_shore *shore, int n_nodes,
-                                const double *node_hs, double node_tp,
+                                const double *node_hs, const double *node_tp,
                                 lw_terminal_tf **out, lw_error *err)
 {
     *out = NULL;
@@ -1960,7 +1993,8 @@ int lw_terminal_transfer_create(const lw_terminal_group *grp, const double stiff
     t->n = n;
     t->n_nodes = n_nodes;
     memcpy(t->node_hs, node_hs, (size_t)n_nodes * sizeof *node_hs);
-    t->node_tp = node_tp;
+    memcpy(t->node_tp, node_tp, (size_t)n_nodes * sizeof *node_tp);
+    t->open_sea = !(g->length > 0);
     t->theta = g->comps->direction[0];
     t->npairs = (size_t)n * (n - 1) / 2;
     status = field_create(&t->coef, p, g->length > 0 ? COEFFICIENT_FIELD_LENGTH : 0.0, crest, shore,
@@ -1999,9 +2033,16 @@ int lw_terminal_transfer_create(const lw_terminal_group *grp, const double stiff
     for (int k = 0; k < n_nodes; ++k) {
         status = transfer_node(t, stiffness, H0, k, err);
         if (status < 0) {
-            lw_error_prefix(err, "terminal transfer (H_s node %g m, T_p %g s): ", node_hs[k], node_tp);
+            lw_error_prefix(err, "terminal transfer (H_s node %g m, T_p %g s): ", node_hs[k], node_tp[k]);
             goto fail;
         }
+    }
+    /* the nodes by (u, H_s): insertion sort */
+    for (int k = 0; k < n_nodes; ++k) {
+        int q = k;
+        while (q > 0 && node_key_less(t, k, t->node_u[t->order[q - 1]], t->node_hs[t->order[q - 1]]))
+            t->order[q] = t->order[q - 1], --q;
+        t->order[q] = k;
     }
     lw_free(H0);
     *out = t;
@@ -2022,14 +2063,9 @@ int lw_terminal_transfer_eval(const lw_terminal_tf *t, const double *amp, int fi
     lw_wf_coefficients c;
     LW_TRY(lw_wavefield_coefficients(t->coef.wf, t->omega[first], t->theta, hs, tp, 0, &c, err));
     out->flags = c.flags;
-    int k0 = 0;
-    double wk = 0;
-    if (t->n_nodes > 1) {
-        while (k0 < t->n_nodes - 2 && hs > t->node_hs[k0 + 1])
-            k0++;
-        wk = (hs - t->node_hs[k0]) / (t->node_hs[k0 + 1] - t->node_hs[k0]);
-        wk = fmin(fmax(wk, 0.0), 1.0);
-    }
+    int ka, kb;
+    double wk = node_bracket(t, t->open_sea ? c.coast_reflection : creal(c.transmission), hs, &ka,
+                             &kb);
     double complex xi0c[6 * 512], *buf = xi0c;
     if (t->n > 512) {
         buf = lw_malloc((size_t)t->n * 6 * sizeof *buf);
@@ -2041,7 +2077,7 @@ int lw_terminal_transfer_eval(const lw_terminal_tf *t, const double *amp, int fi
         double we = e ? wk : 1.0 - wk;
         if (!(we > 0))
             continue;
-        int k = k0 + e;
+        int k = e ? kb : ka;
         double var[6], m2[6], lin, eq;
         combine_parts(t, k, c.transmission, c.coast_reflection, first, last, buf);
         status = roll_solve(t, buf, amp, first, last, var, m2, &lin, &eq, err);

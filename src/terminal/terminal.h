@@ -163,12 +163,14 @@ void lw_terminal_section_force(const lw_terminal_hull *hull, int strip, double o
 double lw_terminal_drift_coefficient(const lw_terminal_hull *hull, int strip, double omega,
                                      double k, double ky);
 
-/* The same with the across-ship wavenumber of each strip given (ky[n_strips]; NULL: from each
- * strip's wave): then linear in the waves, so the force of a sum of wave parts is the sum of
- * the parts' forces (the transfer functions below split the field so). */
+/* The same for n_sets sets of strip waves (waves[set * n_strips + i]) sharing the across-ship
+ * wavenumber of each strip, ky[n_strips] (NULL: from the first set's waves; n_sets 1), into
+ * force[set * 6 + mode]: with ky given the force is linear in the waves, so the force of a sum
+ * of wave parts is the sum of the parts' forces (the transfer functions below split the field
+ * so). */
 void lw_terminal_strip_forces_ky(const lw_terminal_hull *hull, const lw_water *water,
-                                 double omega, double k, const lw_local_wave *waves,
-                                 const double *ky, double complex force[6]);
+                                 double omega, double k, int n_sets, const lw_local_wave *waves,
+                                 const double *ky, double complex *force);
 
 /* Forces (modes 1..6) of a free long wave sampled at n_samples >= 2 points x_first + q spacing
  * along the ship axis (ship axes), interpolated linearly to the strips (scratch: n_strips) and
@@ -312,9 +314,12 @@ int lw_terminal_transfer(const lw_terminal_params *p, const lw_terminal_hull *hu
  *    interpolation (mu_n = n domega, n = j - q), and the same with mu^2 (for T_z); a row's
  *    low-frequency variance is sum_{j>q} a_j^2 a_q^2 R_jq.  Q depends on the row's T and K_r
  *    quadratically through the drift and H on the roll linearisation, so these are computed at
- *    n_nodes wave heights H_k (sea state (H_k, node_tp)) and a row interpolates linearly in H_s
- *    between them (held outside).
- * At a node (H_s = H_k, T_p = node_tp, with the grid of that T_p: f_lo = f_min_over_fp f_p,
+ *    n_nodes sea states (H_k, T_p,k) and a row interpolates linearly between the two nodes
+ *    that bracket its own transmission coefficient T (its coast K_r for the open sea, length
+ *    0), which carries the row's dependence on both H_s and T_p; between nodes of equal T
+ *    (K_t clipped at its floor) linearly in H_s; held outside the nodes.  The first-order
+ *    part is interpolated between the same two nodes (their across-ship wavenumbers).
+ * At a node (H_s = H_k, T_p = T_p,k, with the grid of that T_p: f_lo = f_min_over_fp f_p,
  * df = (f_max_over_fp - f_min_over_fp) f_p / n_frequencies) a row equals lw_terminal_layout to
  * round-off.  Long-crested seas only (sea.s_max = 0); the long-wave cutoff is not applied
  * (all pairs kept). */
@@ -329,9 +334,10 @@ int lw_terminal_group_create(const lw_terminal_params *p, const lw_terminal_hull
                              double f_lo, double df, lw_terminal_group **out, lw_error *err);
 void lw_terminal_group_free(lw_terminal_group **g);
 
+/* n_nodes sea states (node_hs[k], node_tp[k]), node_hs increasing */
 int lw_terminal_transfer_create(const lw_terminal_group *g, const double stiffness[3][3],
                                 double crest, const lw_terminal_shore *shore, int n_nodes,
-                                const double *node_hs, double node_tp,
+                                const double *node_hs, const double *node_tp,
                                 lw_terminal_tf **out, lw_error *err);
 void lw_terminal_transfer_free(lw_terminal_tf **t);
 

@@ -516,34 +516,38 @@ double lw_terminal_drift_coefficient(const lw_terminal_hull *hull, int strip, do
 void lw_terminal_strip_forces(const lw_terminal_hull *hull, const lw_water *water, double omega,
                               double k, const lw_local_wave *waves, double complex force[6])
 {
-    lw_terminal_strip_forces_ky(hull, water, omega, k, waves, NULL, force);
+    lw_terminal_strip_forces_ky(hull, water, omega, k, 1, waves, NULL, force);
 }
 
 void lw_terminal_strip_forces_ky(const lw_terminal_hull *hull, const lw_water *water,
-                                 double omega, double k, const lw_local_wave *waves,
-                                 const double *ky_given, double complex force[6])
+                                 double omega, double k, int n_sets, const lw_local_wave *waves,
+                                 const double *ky_given, double complex *force)
 {
-    for (int m = 0; m < 6; ++m)
+    int ns = hull->n_strips;
+    for (int m = 0; m < 6 * n_sets; ++m)
         force[m] = 0;
-    for (int i = 0; i < hull->n_strips; ++i) {
-        const lw_local_wave *w = &waves[i];
-        double ky = ky_given ? ky_given[i] : lw_terminal_across_wavenumber(w, k);
+    for (int i = 0; i < ns; ++i) {
+        double ky = ky_given ? ky_given[i] : lw_terminal_across_wavenumber(&waves[i], k);
         double complex sec[3];
         lw_terminal_section_force(hull, i, omega, k, ky, sec);
-        double complex to_coast = 0.5 * (w->eta - w->eta_y / (I * ky));
-        double complex to_sea = 0.5 * (w->eta + w->eta_y / (I * ky));
-        double complex f_sway = -sec[LW_SWAY] * to_coast + sec[LW_SWAY] * to_sea;
-        double complex f_heave = sec[LW_HEAVE] * (to_coast + to_sea);
-        double complex f_roll = -sec[LW_ROLL] * to_coast + sec[LW_ROLL] * to_sea;
         double fk = lw_terminal_depth_integral(hull->beam[i], hull->draft[i], hull->bilge[i],
                                                water->depth, k);
-        double complex f_surge = -water->density * water->gravity * fk * w->eta_x;
         double dx = hull->dx[i], x = hull->x[i];
-        force[0] += f_surge * dx;
-        force[1] += f_sway * dx;
-        force[2] += f_heave * dx;
-        force[3] += f_roll * dx;
-        force[4] += -x * f_heave * dx;
-        force[5] += x * f_sway * dx;
+        for (int set = 0; set < n_sets; ++set) {
+            const lw_local_wave *w = &waves[(size_t)set * ns + i];
+            double complex *f = force + 6 * set;
+            double complex to_coast = 0.5 * (w->eta - w->eta_y / (I * ky));
+            double complex to_sea = 0.5 * (w->eta + w->eta_y / (I * ky));
+            double complex f_sway = -sec[LW_SWAY] * to_coast + sec[LW_SWAY] * to_sea;
+            double complex f_heave = sec[LW_HEAVE] * (to_coast + to_sea);
+            double complex f_roll = -sec[LW_ROLL] * to_coast + sec[LW_ROLL] * to_sea;
+            double complex f_surge = -water->density * water->gravity * fk * w->eta_x;
+            f[0] += f_surge * dx;
+            f[1] += f_sway * dx;
+            f[2] += f_heave * dx;
+            f[3] += f_roll * dx;
+            f[4] += -x * f_heave * dx;
+            f[5] += x * f_sway * dx;
+        }
     }
 }
