@@ -50,6 +50,19 @@ static void summarise(const lw_case *c, const lw_climate *cl, const lw_downtime_
                                "- target %.4g %%, shore %s: no studied layout meets it",
                                d->target_pct, shore);
         }
+    if (r->scheme == LW_DT_SCHEME_TRANSFER)
+        lw_summary_add(s, LW_SUMMARY_WARNINGS,
+                       "- downtime: transfer functions once per layout and direction on %d "
+                       "frequency bins of %.4g Hz from %.4g Hz; every row by quadratures with its "
+                       "own spectrum, K_t, K_r and roll-damping linearisation; the low-frequency "
+                       "pair responses and the strips' across-ship wavenumbers at %d H_s node%s "
+                       "(%g .. %g m%s, each at the mean T_p of its rows), interpolated between the "
+                       "two nodes bracketing a row's K_t (README.md, 'Downtime', gives the measured "
+                       "errors against direct terminal runs)",
+                       r->grid_n, r->grid_df, r->grid_f_lo, r->n_hs_nodes,
+                       r->n_hs_nodes > 1 ? "s" : "", r->nodes_hs[0], r->nodes_hs[r->n_hs_nodes - 1],
+                       r->hs_nodes_exact ? ", the table's own" : r->n_hs_nodes == 1 ? ", H_ref" : "");
+    else
     lw_summary_add(s, LW_SUMMARY_WARNINGS,
                    "- downtime: the terminal ran at %d H_s node%s (%g .. %g m%s) x %d T_p node%s "
                    "(%g .. %g s%s) per layout and direction; the rows' variances are interpolated "
@@ -60,7 +73,7 @@ static void summarise(const lw_case *c, const lw_climate *cl, const lw_downtime_
                    r->hs_nodes_exact ? ", the table's own" : r->n_hs_nodes == 1 ? ", H_ref" : "",
                    r->n_nodes, r->n_nodes > 1 ? "s" : "", r->nodes_tp[0], r->nodes_tp[r->n_nodes - 1],
                    r->nodes_exact ? ", the table's own" : "");
-    if (!r->nodes_exact && r->n_nodes > 1 &&
+    if (r->scheme == LW_DT_SCHEME_NODES && !r->nodes_exact && r->n_nodes > 1 &&
         r->nodes_tp[1] - r->nodes_tp[0] > 2.0 + 1e-9)
         lw_summary_add(s, LW_SUMMARY_WARNINGS,
                        "- downtime: the %d T_p nodes are %.3g s apart (the table has more distinct "
@@ -108,7 +121,7 @@ int lw_cmd_downtime(const lw_case *c, const lw_cli_options *o, lw_error *err)
     LW_TRY(lw_climate_read(&climate, c->climate_file, err));
     lw_downtime_params dp = c->downtime;
     dp.progress = lw_progress_tty;
-    dp.progress_user = (void *)"downtime: terminal runs";
+    dp.progress_user = (void *)"downtime: layouts x directions";
     lw_downtime_result *r = NULL;
     int st = lw_output_dir_prepare(o->out_dir, err);
     if (st >= 0)
@@ -117,10 +130,18 @@ int lw_cmd_downtime(const lw_case *c, const lw_cli_options *o, lw_error *err)
         st = lw_downtime_write(o->out_dir, &c->terminal, &dp, &climate, r, err);
     if (st == LW_OK && !o->quiet) {
         printf("leeward downtime: %s\n", c->source);
-        printf("  climate %s: %d rows, %d directions; %d layouts; terminal runs %d (%d T_p x %d "
-               "H_s nodes): %.2f s; rows %.3f s\n",
-               climate.source, climate.n_rows, r->n_directions, r->n_layouts, r->terminal_runs,
-               r->n_nodes, r->n_hs_nodes, r->time_terminal, r->time_rows);
+        if (r->scheme == LW_DT_SCHEME_TRANSFER)
+            printf("  climate %s: %d rows, %d directions; %d layouts; transfer functions %d "
+                   "(layout x direction, %d bins, %d H_s nodes): %.2f s wall (%.2f s CPU); rows "
+                   "%.3f s CPU\n",
+                   climate.source, climate.n_rows, r->n_directions, r->n_layouts,
+                   r->terminal_runs, r->grid_n, r->n_hs_nodes, r->time_terminal, r->cpu_transfer,
+                   r->cpu_rows);
+        else
+            printf("  climate %s: %d rows, %d directions; %d layouts; terminal runs %d (%d T_p x "
+                   "%d H_s nodes): %.2f s; rows %.3f s\n",
+                   climate.source, climate.n_rows, r->n_directions, r->n_layouts,
+                   r->terminal_runs, r->n_nodes, r->n_hs_nodes, r->time_terminal, r->time_rows);
         printf("  criteria: %s; line tension limit %.4g N (%s)\n", dp.motions.source,
                r->criteria.limit[LW_DT_CRIT_TAIL], r->criteria.source[LW_DT_CRIT_TAIL]);
         printf("  %8s %6s %6s %10s\n", "L_b m", "R_c m", "shore", "downtime %");

@@ -48,7 +48,7 @@ void lw_downtime_params_defaults(lw_downtime_params *p)
     p->target_pct = NAN;
     p->reference_hs = 2.5;
     p->tp_nodes = 4;
-    p->hs_nodes = 2;
+    p->hs_nodes = 4;
     p->spectrum = LW_WF_SPECTRUM_PM;
     p->gamma = 3.3;
     p->s_max = 0;

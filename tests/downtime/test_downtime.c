@@ -422,6 +422,75 @@ static void test_one_row_equals_terminal(void)
     lw_climate_free(&cl);
 }
 
+/* rows between the H_s nodes and away from the nodes' T_p against direct terminal runs: the
+ * transfer functions of one layout (L_b 800, R_c 1: K_t varies with H_s), nodes at H_s 1 and
+ * 3.5 m on the table's ridge; the direct runs with 80 components (their own quadrature
+ * converged to the grid's); tolerances from README.md "Downtime" (frozen across-ship
+ * wavenumbers between nodes, the low-frequency heave's quadrature) */
+static void test_rows_between_nodes(void)
+{
+    lw_terminal_params p;
+    lw_terminal_params_defaults(&p);
+    p.n_hydro_frequencies = 12;
+    p.hydro_f_min = 0.02;
+    p.hydro_f_max = 0.24;
+    p.n_lengths = 1, p.lengths[0] = 800;
+    p.n_crests = 1, p.crests[0] = 1;
+    p.n_shores = 1;
+    p.threads = 2;
+    lw_downtime_params dp;
+    lw_downtime_params_defaults(&dp);
+    lw_motion_criteria_from_table(lw_pianc_1995_table, "pianc", "gas_carrier", &dp.motions, NULL);
+    dp.hs_nodes = 2;
+    lw_error err;
+    const char *text = "hs_m,tp_s,direction_deg,probability\n1.0,9,-45,0.3\n3.5,13,-45,0.3\n"
+                       "1.8,11.5,-45,0.2\n2.6,10,-45,0.1\n3.0,12.5,-45,0.1\n";
+    lw_climate cl;
+    CHECK("climate", lw_climate_parse(&cl, text, strlen(text), "ridge.csv", &err) == 0);
+    lw_downtime_result *r = NULL;
+    int st = lw_downtime_run(&p, &dp, &cl, &r, &err);
+    CHECK("downtime run", st == 0);
+    if (st < 0) {
+        printf("  %s\n", err.message);
+        lw_climate_free(&cl);
+        return;
+    }
+    CHECK("two H_s nodes, one transfer set", r->n_hs_nodes == 2 && r->terminal_runs == 1 &&
+                                                 r->scheme == LW_DT_SCHEME_TRANSFER);
+    lw_terminal_hull *hull = NULL;
+    lw_terminal_mooring moor;
+    double K[3][3];
+    CHECK("terminal", lw_terminal_hull_create(&hull, &p, &err) == 0 &&
+                          lw_terminal_mooring_create(&moor, &p.ship, &p.mooring, &err) == 0 &&
+                          lw_terminal_mooring_stiffness(&moor, K, &err) == 0);
+    /* relative tolerance per motion: surge, sway, heave, roll, pitch, yaw */
+    const double tol[6] = {0.02, 0.02, 0.10, 0.06, 0.02, 0.02};
+    static const char *const name[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+    for (int i = 2; hull && i < cl.n_rows; ++i) {
+        lw_terminal_params q = p;
+        q.sea.hs = cl.rows[i].hs;
+        q.sea.tp = cl.rows[i].tp;
+        q.sea.n_frequencies = 80;
+        lw_terminal_row w;
+        CHECK("direct run", lw_terminal_layout(&q, hull, (const double (*)[3])K, 800, 1,
+                                               &p.shores[0], 45.0, &w, NULL, &err) == 0);
+        const double direct[6] = {w.surge_sig, w.sway_sig, w.heave_sig, w.roll_sig_deg,
+                                  w.pitch_sig_deg, w.yaw_sig_deg};
+        printf("  row H_s %.1f m, T_p %.1f s: 4 sqrt(m0) row / direct - 1:", q.sea.hs, q.sea.tp);
+        for (int d = 0; d < 6; ++d)
+            printf(" %s %+.4f", name[d], r->rows[i].sig[d] / direct[d] - 1.0);
+        printf("\n");
+        for (int d = 0; d < 6; ++d) {
+            char what[96];
+            snprintf(what, sizeof what, "off-node row %d: %s 4 sqrt(m0) = the direct run's", i, name[d]);
+            CHECK_CLOSE(what, r->rows[i].sig[d], direct[d], tol[d], 0);
+        }
+    }
+    lw_terminal_hull_free(&hull);
+    lw_downtime_result_free(&r);
+    lw_climate_free(&cl);
+}
+
 int main(void)
 {
     test_rayleigh();
@@ -431,5 +500,6 @@ int main(void)
     test_pianc_table();
     test_expected_max_monte_carlo();
     test_one_row_equals_terminal();
+    test_rows_between_nodes();
     return lw_test_finish("test_downtime");
 }
