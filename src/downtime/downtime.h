@@ -5,18 +5,21 @@
  * their working limits, and the downtime = sum of the probabilities of the rows in which any
  * criterion is exceeded.
  *
- * How the terminal's response enters (the "transfer functions once per layout"): the
- * terminal model (terminal.h, lw_terminal_layout) is run ONCE per layout, climate direction,
- * peak-period node and wave-height node (by default one, H_ref), giving the first-order and
- * the low-frequency variances of the six motions and their spectra.  A climate row (H_s, T_p,
- * direction) then costs a few hundred flops: the variances per H^2 (first order, linear in the
- * wave amplitude) and per H^4 (low frequency: second-order forces, quadratic in the amplitude)
- * are interpolated between the nodes, monotone-cubic in T_p and linear in H_s (held at the end
- * nodes outside them), and multiplied by H_s^2 and H_s^4.  Exact for a row at a node; between H_s
- * nodes it interpolates what depends on H_s beyond these powers: the empirical transmission
- * K_t(R_c/H_s) and coast reflection K_r(H_s) of the wave field and the stochastic roll-damping
- * linearisation (README.md, "Downtime", measures the error of one node).  With no more
- * distinct peak periods (heights) than nodes, the nodes are the table's own values.
+ * How the terminal's response enters ("transfer functions once per layout"): for a
+ * long-crested climate (LW_DT_SCHEME_TRANSFER) the terminal stores per layout and climate
+ * direction its transfer functions on one frequency grid (terminal.h, lw_terminal_tf: the
+ * parts' first-order motion transfer, the roll column of the receptance, the pairs'
+ * low-frequency responses at the H_s nodes), and a row costs a spectrum evaluation and
+ * quadratures with its own K_t, K_r and roll-damping linearisation; exact at a node, the
+ * measured error between nodes is in README.md, "Downtime".  The nodes: hs_nodes heights (the
+ * table's own when it has no more distinct ones, else evenly spaced; 1: H_ref), each at the
+ * probability-weighted mean T_p of the direction's rows nearest to it.
+ * A directionally spread climate (LW_DT_SCHEME_NODES) runs the terminal model
+ * (lw_terminal_layout) once per layout, direction, peak-period node and wave-height node; a
+ * row's variances per H^2 (first order) and per H^4 (low frequency) are interpolated between
+ * the nodes, monotone-cubic in T_p and linear in H_s (held at the end nodes outside them), and
+ * multiplied by H_s^2 and H_s^4: exact at a node, an interpolation of K_t(R_c/H_s), K_r(H_s)
+ * and the roll linearisation between them.
  *
  * Expected maximum (Davenport 1964, the Rice up-crossing form of Cartwright & Longuet-Higgins
  * 1956): a zero-mean Gaussian response of variance m0 crossing zero upward N = D / T_z times
