@@ -75,8 +75,8 @@ int main(int argc, char **argv)
     printf("downtime: %d climate rows x %d layouts (%d directions, %d H_s nodes, grid %d bins of "
            "%.5f Hz from %.5f Hz, %d threads)\n", cl.n_rows, r->n_layouts, r->n_directions,
            r->n_hs_nodes, r->grid_n, r->grid_df, r->grid_f_lo, p.threads);
-    printf("  transfer functions: %d sets (layout x direction), %.2f s CPU (hull FEM and wave "
-           "fields not included); rows: %.2f s CPU (%.2f us per row and layout)\n",
+    printf("  transfer functions: %d sets (layout x direction), %.2f s CPU (their wave "
+           "fields included, hull FEM not); rows: %.2f s CPU (%.2f us per row and layout)\n",
            r->terminal_runs, r->cpu_transfer, r->cpu_rows,
            1e6 * r->cpu_rows / ((double)cl.n_rows * r->n_layouts));
     printf("  total %.2f s wall, %.2f s CPU (target < 60 s wall): %s\n", total, cpu,
