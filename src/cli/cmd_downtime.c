@@ -50,7 +50,7 @@ static void summarise(const lw_case *c, const lw_climate *cl, const lw_downtime_
                                "- target %.4g %%, shore %s: no studied layout meets it",
                                d->target_pct, shore);
         }
-    if (r->scheme == LW_DT_SCHEME_TRANSFER)
+    if (r->scheme == LW_DT_SCHEME_TRANSFER) {
         lw_summary_add(s, LW_SUMMARY_WARNINGS,
                        "- downtime: transfer functions once per layout and direction on %d "
                        "frequency bins of %.4g Hz from %.4g Hz; every row by quadratures with its "
@@ -62,17 +62,18 @@ static void summarise(const lw_case *c, const lw_climate *cl, const lw_downtime_
                        r->grid_n, r->grid_df, r->grid_f_lo, r->n_hs_nodes,
                        r->n_hs_nodes > 1 ? "s" : "", r->nodes_hs[0], r->nodes_hs[r->n_hs_nodes - 1],
                        r->hs_nodes_exact ? ", the table's own" : r->n_hs_nodes == 1 ? ", H_ref" : "");
-    else
-    lw_summary_add(s, LW_SUMMARY_WARNINGS,
-                   "- downtime: the terminal ran at %d H_s node%s (%g .. %g m%s) x %d T_p node%s "
-                   "(%g .. %g s%s) per layout and direction; the rows' variances are interpolated "
-                   "between them per H^2 (first order) and H^4 (low frequency) (README.md, "
-                   "'Downtime', gives the measured interpolation errors)",
-                   r->n_hs_nodes, r->n_hs_nodes > 1 ? "s" : "", r->nodes_hs[0],
-                   r->nodes_hs[r->n_hs_nodes - 1],
-                   r->hs_nodes_exact ? ", the table's own" : r->n_hs_nodes == 1 ? ", H_ref" : "",
-                   r->n_nodes, r->n_nodes > 1 ? "s" : "", r->nodes_tp[0], r->nodes_tp[r->n_nodes - 1],
-                   r->nodes_exact ? ", the table's own" : "");
+    } else {
+        lw_summary_add(s, LW_SUMMARY_WARNINGS,
+                       "- downtime: the terminal ran at %d H_s node%s (%g .. %g m%s) x %d T_p node%s "
+                       "(%g .. %g s%s) per layout and direction; the rows' variances are interpolated "
+                       "between them per H^2 (first order) and H^4 (low frequency) (README.md, "
+                       "'Downtime', gives the measured interpolation errors)",
+                       r->n_hs_nodes, r->n_hs_nodes > 1 ? "s" : "", r->nodes_hs[0],
+                       r->nodes_hs[r->n_hs_nodes - 1],
+                       r->hs_nodes_exact ? ", the table's own" : r->n_hs_nodes == 1 ? ", H_ref" : "",
+                       r->n_nodes, r->n_nodes > 1 ? "s" : "", r->nodes_tp[0], r->nodes_tp[r->n_nodes - 1],
+                       r->nodes_exact ? ", the table's own" : "");
+    }
     if (r->scheme == LW_DT_SCHEME_NODES && !r->nodes_exact && r->n_nodes > 1 &&
         r->nodes_tp[1] - r->nodes_tp[0] > 2.0 + 1e-9)
         lw_summary_add(s, LW_SUMMARY_WARNINGS,
