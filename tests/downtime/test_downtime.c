@@ -417,6 +417,23 @@ static void test_one_row_equals_terminal(void)
     }
     lw_downtime_result_free(&r3);
     lw_climate_free(&c3);
+    /* the open sea (L_b 0: the incident wave and its coast image, analytic parts) at a node */
+    {
+        lw_terminal_params q = p;
+        q.lengths[0] = 0;
+        lw_downtime_result *r4 = NULL;
+        lw_terminal_row direct;
+        CHECK("open-sea downtime run", lw_downtime_run(&q, &dp, &cl, &r4, &err) == 0 &&
+                  lw_terminal_layout(&q, hull, (const double (*)[3])K, 0, 2, &p.shores[0], 45.0,
+                                     &direct, NULL, &err) == 0);
+        if (r4) {
+            CHECK_CLOSE("open sea: surge 4 sqrt(m0) = the terminal's", r4->rows[0].sig[LW_DT_SURGE], direct.surge_sig, 1e-9, 0);
+            CHECK_CLOSE("open sea: sway 4 sqrt(m0) = the terminal's", r4->rows[0].sig[LW_DT_SWAY], direct.sway_sig, 1e-9, 0);
+            CHECK_CLOSE("open sea: roll 4 sqrt(m0) = the terminal's", r4->rows[0].sig[LW_DT_ROLL], direct.roll_sig_deg, 1e-9, 0);
+            CHECK_CLOSE("open sea: yaw 4 sqrt(m0) = the terminal's", r4->rows[0].sig[LW_DT_YAW], direct.yaw_sig_deg, 1e-9, 0);
+        }
+        lw_downtime_result_free(&r4);
+    }
     lw_terminal_hull_free(&hull);
     lw_downtime_result_free(&r);
     lw_climate_free(&cl);
