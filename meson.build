@@ -27,9 +27,13 @@ cyaml_dep = dependency('libcyaml')
 yaml_dep = dependency('yaml-0.1')
 cerf_dep = dependency('libcerf')
 
-# Every module's headers are visible to the others; the layering is kept by what links what.
-lw_inc = include_directories('src/core', 'src/fem', 'src/eigen', 'src/mooring', 'src/motion',
-  'src/wavefield', 'src/case', 'src/cli', 'src/meshio', 'src/terminal', 'src/downtime')
+# The public headers (include/leeward/, installed) are visible to every module; each module's
+# own folder is visible to itself and to the modules that depend on it, except fem's internals
+# (src/fem/meson.build).  lw_inc (every folder) is for the tests and benchmarks only.
+lw_public_inc = include_directories('include/leeward')
+lw_inc = include_directories('include/leeward', 'src/core', 'src/fem', 'src/eigen', 'src/mooring',
+  'src/motion', 'src/wavefield', 'src/case', 'src/cli', 'src/meshio', 'src/terminal',
+  'src/downtime', 'src/pipeline')
 # build-time generation of embedded data files (src/downtime/embed_text.py)
 python3 = find_program('python3')
 
@@ -40,6 +44,7 @@ if get_option('fuzz') and cc.get_id() == 'clang'
   add_project_link_arguments('-fsanitize=fuzzer-no-link', language : 'c')
 endif
 
+subdir('include/leeward')
 subdir('src')
 subdir('tests')
 subdir('bench')

@@ -8,8 +8,8 @@
 
 #include "analysis.h"
 #include "case.h"
-#include "drift_cli.h"
-#include "motion_cli.h"
+#include "drift_run.h"
+#include "motion_run.h"
 
 static double now_s(void)
 {

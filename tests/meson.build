@@ -1,5 +1,5 @@
 # Test programs, one folder per module; each prints "N passed, N failed".
-test_inc = include_directories('.')
+test_inc = [include_directories('.'), lw_inc, lw_fem_private_inc]
 subdir('core')
 subdir('fem')
 subdir('meshio')

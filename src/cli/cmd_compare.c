@@ -14,7 +14,7 @@
 #include "csv.h"
 #include "lw_alloc.h"
 #include "measured_csv.h"
-#include "motion_cli.h"
+#include "motion_run.h"
 #include "plot.h"
 #include "plots.h"
 #include "summary.h"

@@ -9,69 +9,9 @@
 #include "csv.h"
 #include "health.h"
 #include "lw_alloc.h"
+#include "pipeline.h"
 #include "plots.h"
 #include "summary.h"
-
-static const char coefficients_header[] =
-    "f_hz,omega,k0,mu_11,mu_12,mu_13,mu_21,mu_22,mu_23,mu_31,mu_32,mu_33,"
-    "lambda_11,lambda_12,lambda_13,lambda_21,lambda_22,lambda_23,lambda_31,lambda_32,lambda_33,"
-    "F1_re,F1_im,F2_re,F2_im,F3_re,F3_im,R_re,R_im,T_re,T_im,energy_residual,"
-    "nondim_freq,Kr,Kt,F1_abs,F2_abs,F3_abs,solver_residual,symmetry_residual,health";
-
-int lw_write_coefficients(const char *dir, const lw_hydro_point *points, int n, double breadth,
-                          double gravity, lw_error *err)
-{
-    lw_csv *csv = NULL;
-    LW_TRY(lw_csv_open(&csv, dir, "coefficients.csv", coefficients_header, err));
-    for (int i = 0; i < n; ++i) {
-        const lw_hydro_point *p = &points[i];
-        lw_csv_num(csv, p->f_hz);
-        lw_csv_num(csv, p->omega);
-        lw_csv_num(csv, p->k0);
-        for (int k = 0; k < 3; ++k)
-            for (int j = 0; j < 3; ++j)
-                lw_csv_num(csv, p->added_mass[k][j]);
-        for (int k = 0; k < 3; ++k)
-            for (int j = 0; j < 3; ++j)
-                lw_csv_num(csv, p->radiation_damping[k][j]);
-        for (int j = 0; j < 3; ++j) {
-            lw_csv_num(csv, creal(p->exciting_force[j]));
-            lw_csv_num(csv, cimag(p->exciting_force[j]));
-        }
-        lw_csv_num(csv, creal(p->reflection));
-        lw_csv_num(csv, cimag(p->reflection));
-        lw_csv_num(csv, creal(p->transmission));
-        lw_csv_num(csv, cimag(p->transmission));
-        lw_csv_num(csv, p->energy_residual);
-        lw_csv_num(csv, p->omega * p->omega * breadth / (2.0 * gravity));
-        lw_csv_num(csv, cabs(p->reflection));
-        lw_csv_num(csv, cabs(p->transmission));
-        for (int j = 0; j < 3; ++j)
-            lw_csv_num(csv, cabs(p->exciting_force[j]));
-        lw_csv_num(csv, p->solver_residual);
-        lw_hydro_health h;
-        lw_hydro_health_check(p, &h);
-        lw_csv_num(csv, h.symmetry_residual);
-        lw_csv_str(csv, h.flags[0] ? h.flags : "ok");
-        lw_csv_end_row(csv);
-    }
-    return lw_csv_commit(&csv, err);
-}
-
-/* The frequencies of the case in rad/s (caller frees). */
-static int case_omegas(const lw_case *c, double **omega, lw_error *err)
-{
-    if (c->n_frequencies <= 0)
-        return lw_fail(err, LW_EINVAL,
-                       "%s: this analysis needs 'frequencies' (hz: [...] or from_hz/to_hz/count)",
-                       c->source);
-    *omega = lw_malloc((size_t)c->n_frequencies * sizeof **omega);
-    if (!*omega)
-        return lw_fail(err, LW_ENOMEM, "out of memory for %d frequencies", c->n_frequencies);
-    for (int i = 0; i < c->n_frequencies; ++i)
-        (*omega)[i] = 2.0 * M_PI * c->frequencies_hz[i];
-    return LW_OK;
-}
 
 static void print_table(const lw_case *c, const lw_analysis *a, const lw_hydro_point *p, int n)
 {
@@ -93,51 +33,6 @@ static void print_table(const lw_case *c, const lw_analysis *a, const lw_hydro_p
     }
     if (step > 1)
         printf("  (every %d-th of %d frequencies shown; all are in coefficients.csv)\n", step, n);
-}
-
-int lw_hydro_prepare(const lw_case *c, long expected_solves, double mesh_max_hz,
-                     lw_analysis **analysis, lw_error *err)
-{
-    *analysis = NULL;
-    if (c->n_frequencies <= 0)
-        return lw_fail(err, LW_EINVAL,
-                       "%s: this analysis needs 'frequencies' (hz: [...] or from_hz/to_hz/count)",
-                       c->source);
-    double max_hz = fmax(c->frequencies_hz[c->n_frequencies - 1], mesh_max_hz);
-    return lw_analysis_create(analysis, c, max_hz, expected_solves, err);
-}
-
-int lw_hydro_sweep_case(const lw_case *c, lw_analysis *analysis, lw_hydro_point **points,
-                        lw_error *err)
-{
-    *points = NULL;
-    double *omega = NULL;
-    LW_TRY(case_omegas(c, &omega, err));
-    int st = LW_OK;
-    *points = lw_calloc((size_t)c->n_frequencies, sizeof **points);
-    if (!*points)
-        st = lw_fail(err, LW_ENOMEM, "out of memory for %d frequencies", c->n_frequencies);
-    if (st == LW_OK)
-        st = lw_analysis_sweep(analysis, omega, c->n_frequencies, *points, lw_progress_tty,
-                               (void *)"hydro", err);
-    lw_free(omega);
-    if (st < 0) {
-        lw_free(*points);
-        *points = NULL;
-    }
-    return st;
-}
-
-int lw_hydro_compute(const lw_case *c, long expected_solves, lw_analysis **analysis,
-                     lw_hydro_point **points, lw_error *err)
-{
-    *analysis = NULL;
-    *points = NULL;
-    LW_TRY(lw_hydro_prepare(c, expected_solves, 0.0, analysis, err));
-    int st = lw_hydro_sweep_case(c, *analysis, points, err);
-    if (st < 0)
-        lw_analysis_free(analysis);
-    return st;
 }
 
 /* One line per unhealthy frequency (at most 10), so a person sees a mesh too coarse

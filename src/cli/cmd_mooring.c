@@ -7,20 +7,8 @@
 #include "lw_alloc.h"
 #include "mooring.h"
 #include "mooring_output.h"
+#include "pipeline.h"
 #include "summary.h"
-
-int lw_mooring_from_case(const lw_case *c, lw_mooring **m, lw_error *err)
-{
-    *m = NULL;
-    if (c->n_lines == 0)
-        return lw_fail(err, LW_EINVAL,
-                       "%s: this analysis needs 'mooring: {lines: [...]}' (at least one line)",
-                       c->source);
-    int st = lw_mooring_create(m, c->lines, c->n_lines, c->rotation_x, c->rotation_z, err);
-    if (st < 0)
-        lw_error_prefix(err, "%s: mooring: ", c->source);
-    return st;
-}
 
 int lw_cmd_mooring(const lw_case *c, const lw_cli_options *o, lw_error *err)
 {

@@ -10,45 +10,13 @@
 #include "analysis.h"
 #include "commands.h"
 #include "csv.h"
-#include "motion_cli.h"
+#include "floating_breakwater.h"
+#include "motion_run.h"
 #include "plot.h"
 #include "plots.h"
 #include "summary.h"
 #include "wavefield.h"
 #include "wavefield_output.h"
-
-/* The moored floating section's R(omega) and T(omega), including its radiated waves: one
- * hydrodynamic + motion solve per frequency serves both (the wave field asks for R and T of the
- * same omega in turn). */
-typedef struct floating_section {
-    lw_motion_run *run;
-    double omega; /* of the cached point, 0: none */
-    lw_motion_point point;
-} floating_section;
-
-static int floating_point(floating_section *f, double omega, lw_error *err)
-{
-    if (f->omega == omega && omega > 0)
-        return LW_OK;
-    f->omega = 0;
-    LW_TRY(lw_motion_run_solve_at(f->run, omega, &f->point, err));
-    f->omega = omega;
-    return LW_OK;
-}
-
-static int floating_transmission(void *ctx, double omega, double complex *t, lw_error *err)
-{
-    LW_TRY(floating_point(ctx, omega, err));
-    *t = ((floating_section *)ctx)->point.transmission;
-    return LW_OK;
-}
-
-static int floating_reflection(void *ctx, double omega, double complex *r, lw_error *err)
-{
-    LW_TRY(floating_point(ctx, omega, err));
-    *r = ((floating_section *)ctx)->point.reflection;
-    return LW_OK;
-}
 
 /* The maps' PNGs from the scripts the library wrote (plot.h: no shell, run in DIR). */
 static void draw_maps(const char *dir, lw_wavefield_output_report *report, lw_summary *s)
@@ -97,15 +65,10 @@ int lw_cmd_wavefield(const lw_case *c, const lw_cli_options *o, lw_error *err)
     LW_TRY(lw_output_dir_prepare(o->out_dir, err));
     lw_wavefield_params p;
     lw_case_wavefield_params(c, &p);
-    lw_motion_run floating;
+    lw_floating_breakwater floating;
     memset(&floating, 0, sizeof floating);
-    floating_section section = {.run = &floating, .omega = 0};
-    if (c->breakwater.type == LW_BREAKWATER_FLOATING) {
-        LW_TRY(lw_motion_run_compute(c, 0, &floating, err));
-        p.breakwater.floating_transmission = floating_transmission;
-        p.breakwater.floating_reflection = floating_reflection;
-        p.breakwater.floating_ctx = &section;
-    }
+    if (c->breakwater.type == LW_BREAKWATER_FLOATING)
+        LW_TRY(lw_floating_breakwater_attach(c, &floating, &p, err));
     p.progress = lw_progress_tty;
     p.progress_user = (void *)"leeward wavefield: sea-state components x points";
     lw_wavefield_output_report report;
@@ -165,7 +128,7 @@ int lw_cmd_wavefield(const lw_case *c, const lw_cli_options *o, lw_error *err)
     if (st == LW_OK) {
         /* the floating section's own periods and K_t (run lists them once, from motion) */
         if (c->breakwater.type == LW_BREAKWATER_FLOATING && !o->summary)
-            lw_motion_run_summarise(&floating, s);
+            lw_motion_run_summarise(&floating.run, s);
         if (report.probe_rows)
             lw_summary_add(s, LW_SUMMARY_SIGNIFICANT, "- %d probe rows (probes.csv)",
                            report.probe_rows);
@@ -202,6 +165,6 @@ int lw_cmd_wavefield(const lw_case *c, const lw_cli_options *o, lw_error *err)
                 report.worst_kr, report.worst_kt, report.worst_period_s,
                 1.0 - report.worst_dissipation, (unsigned)LW_WF_ENERGY_GAIN,
                 sqrt(fmax(0.0, 1.0 - report.worst_kt * report.worst_kt)));
-    lw_motion_run_free(&floating);
+    lw_floating_breakwater_free(&floating);
     return st;
 }

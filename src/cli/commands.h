@@ -6,6 +6,7 @@
 
 #include "case.h"
 #include "lw_error.h"
+#include "pipeline.h"
 
 typedef struct lw_cli_options {
     const char *case_path;   /* NULL = built-in case */
@@ -33,24 +34,7 @@ int lw_cmd_terminal(const lw_case *c, const lw_cli_options *o, lw_error *err);
 int lw_cmd_downtime(const lw_case *c, const lw_cli_options *o, lw_error *err);
 int lw_cmd_run(const lw_case *c, const lw_cli_options *o, lw_error *err);
 
-/* Write DIR/coefficients.csv for a sweep (also used by run). */
-struct lw_hydro_point;
-struct lw_analysis;
-/* The case's sweep: the solver (kept for reuse) and the per-frequency results. */
-int lw_hydro_compute(const lw_case *c, long expected_solves, struct lw_analysis **analysis,
-                     struct lw_hydro_point **points, lw_error *err);
-/* The same in two steps: the solver with its mesh sized for the sweep and at least up to
- * mesh_max_hz (0: the sweep only), then the case's sweep on it. */
-int lw_hydro_prepare(const lw_case *c, long expected_solves, double mesh_max_hz,
-                     struct lw_analysis **analysis, lw_error *err);
-int lw_hydro_sweep_case(const lw_case *c, struct lw_analysis *analysis,
-                        struct lw_hydro_point **points, lw_error *err);
-
-struct lw_mooring;
-/* The case's mooring lines solved at rest (LW_EINVAL when the case has none). */
-int lw_mooring_from_case(const lw_case *c, struct lw_mooring **m, lw_error *err);
-
-int lw_write_coefficients(const char *dir, const struct lw_hydro_point *points, int n,
-                          double breadth, double gravity, lw_error *err);
+/* The pipeline's steps (lw_hydro_compute, lw_mooring_from_case, ...) and the coefficients.csv
+ * writer are the library's: pipeline.h. */
 
 #endif

@@ -14,7 +14,7 @@
 #include "lw_error.h"
 #include "output_set.h"
 
-#define LW_VERSION "0.1.0"
+#include "version.h" /* LW_VERSION, from meson's project version */
 
 typedef int (*command_fn)(const lw_case *, const lw_cli_options *, lw_error *);
 

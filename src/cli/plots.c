@@ -2,7 +2,7 @@
  * only numbers and fixed relative file names (plot.h); titles that come from the case (line
  * names) are read by gnuplot from the CSV headers (columnheader), never written into code. */
 #include "plots.h"
-#include "drift_cli.h"
+#include "drift_run.h"
 
 #include <math.h>
 #include <pthread.h>

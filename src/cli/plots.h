@@ -4,7 +4,7 @@
 #ifndef LW_PLOTS_H
 #define LW_PLOTS_H
 
-#include "motion_cli.h"
+#include "motion_run.h"
 #include "summary.h"
 
 /* One plot into DIR/png_name: drawn, or a warning on stderr and in the summary (never

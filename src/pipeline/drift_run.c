@@ -1,4 +1,4 @@
-/* drift_cli.c: the mooring-design analysis of a motion run (see drift_cli.h).
+/* drift_run.c: the mooring-design analysis of a motion run (see drift_run.h).
  * Choices, stated:
  *  - the per-frequency mean drift in rao.csv: sway from the far field (momentum flux, exact for
  *    the fluid force and independent of the body-surface resolution), heave and roll from the
@@ -13,7 +13,7 @@
  *    are linearised again there, the motions and the drift re-solved on the table, and so on
  *    until the offset moves by less than 1e-6 m (1e-7 rad) + 1e-5 of itself (a warning if
  *    not in 30 passes); the run then redoes its first-order analysis (rao.csv, statistics,
- *    natural frequencies) with the mooring linearised at that offset (cmd_motion.c); the
+ *    natural frequencies) with the mooring linearised at that offset (motion_run.c); the
  *    hydrostatics and the hydrodynamic coefficients stay those of the rest position (a
  *    translation changes neither; the heave and heel of the offset are small, warned above
  *    20 % of the draft or 10 deg); the table's motions use the damping of the run's rest
@@ -29,7 +29,7 @@
  *  - line loads: mean = the catenary tension at the offset; WF = the first-order motions with
  *    the mooring linearised at the offset (the table's hydrodynamics, eq. 39 solved again);
  *    LF = dT/dsway at the offset times the slow-drift sway. */
-#include "drift_cli.h"
+#include "drift_run.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -505,46 +505,4 @@ int lw_drift_run_write(const lw_motion_run *r, const char *dir, lw_error *err)
     if (!d || !d->has_offset || d->n_lines == 0)
         return LW_OK;
     return lw_line_loads_write_csv(dir, d->loads, d->n_lines, err);
-}
-
-void lw_drift_run_print(const lw_case *c, const lw_motion_run *r)
-{
-    const lw_drift_run *d = r->drift;
-    if (!d)
-        return;
-    for (int k = 0; k < d->n_notes; ++k)
-        printf("  warning: %s\n", d->notes[k]);
-    if (!d->has_sea)
-        return;
-    printf("  mean wave drift in this sea (2 int S D): sway %.5g N, heave %.5g N, roll %.5g N m "
-           "(whole structure, %d table frequencies)\n", d->slow.mean_force[0],
-           d->slow.mean_force[1], d->slow.mean_force[2], d->n_table);
-    if (d->current_force != 0 || d->wind_force != 0)
-        printf("  steady current %.5g N, wind %.5g N\n", d->current_force, d->wind_force);
-    if (!d->has_offset)
-        return;
-    printf("  offset equilibrium: sway %.5g m, heave %.5g m, roll %.4g deg (from the stated "
-           "rest position; still water alone: %.4g m, %.4g m, %.4g deg); sway stiffness there "
-           "%.5g N/m\n", d->offset.xi[0], d->offset.xi[1], d->offset.xi[2] * 180 / M_PI,
-           d->still_xi[0], d->still_xi[1], d->still_xi[2] * 180 / M_PI,
-           d->offset.stiffness[0][0]);
-    printf("  slow-drift sway (Newman, %.3g of critical damping, T_n %.4g s): significant %.4g m\n",
-           d->slow.damping_fraction, 2 * M_PI / d->slow.omega_n, d->slow.significant);
-    printf("  line loads in %.4g h (safety factor %.3g required):\n", c->design.duration_h,
-           c->design.safety_factor);
-    for (int l = 0; l < d->n_lines; ++l) {
-        const lw_line_load *ll = &d->loads[l];
-        printf("    %-12s mean %.5g N, LF sig %.4g N, WF sig %.4g N, max %.5g N", ll->name,
-               ll->mean, ll->lf_sig, ll->wf_sig, ll->max_expected);
-        if (isfinite(ll->utilisation))
-            printf(", MBL %.5g N, utilisation %.3f: %s", ll->breaking_load, ll->utilisation,
-                   ll->passes ? "passes" : "FAILS the required safety factor");
-        else
-            printf(" (no breaking_load given: utilisation not checked)");
-        if (ll->slack)
-            printf("; goes SLACK (expected minimum %.4g N)", ll->min_expected);
-        if (d->anchor_uplift[l] > 0)
-            printf("; anchor LIFT %.4g N at the offset", d->anchor_uplift[l]);
-        printf("\n");
-    }
 }

@@ -1,13 +1,13 @@
-/* drift_cli.h: the mooring-design part of a motion run (issue 13): the mean wave drift per
+/* drift_run.h: the mooring-design part of a motion run (issue 13): the mean wave drift per
  * frequency (far and near field), in the case's sea state the mean and slow drift, the offset
  * equilibrium under drift, current and wind, the mooring linearised there and the design line
  * loads.  Glue between the case, the hydrodynamic solver, the motion system and the modules
  * drift.h, slow_drift.h, offset.h, line_loads.h. */
-#ifndef LW_DRIFT_CLI_H
-#define LW_DRIFT_CLI_H
+#ifndef LW_DRIFT_RUN_H
+#define LW_DRIFT_RUN_H
 
 #include "line_loads.h"
-#include "motion_cli.h"
+#include "motion_run.h"
 #include "offset.h"
 #include "slow_drift.h"
 
@@ -42,7 +42,7 @@ typedef struct lw_drift_run {
 
 /* After the run's first-order analysis at rest: the drift per RAO frequency (kept as forms),
  * with a sea state the table, the offset equilibrium (a fixed point with the motions, see
- * drift_cli.c), the slow drift and the line loads; r->drift is allocated. */
+ * drift_run.c), the slow drift and the line loads; r->drift is allocated. */
 int lw_drift_run_compute(const lw_case *c, lw_motion_run *r, lw_error *err);
 /* The mooring linearised at the offset, for the run's final first-order analysis: returns 1
  * and fills mm (and marks d as linearised there) when an offset was solved, else 0. */
@@ -53,6 +53,6 @@ int lw_drift_run_finish(const lw_case *c, lw_motion_run *r, lw_error *err);
 void lw_drift_run_free(lw_drift_run **d);
 /* line_loads.csv (with mooring lines and a sea state) */
 int lw_drift_run_write(const lw_motion_run *r, const char *dir, lw_error *err);
-void lw_drift_run_print(const lw_case *c, const lw_motion_run *r);
+/* the tables for a person: lw_drift_run_print, src/cli/motion_print.h */
 
 #endif

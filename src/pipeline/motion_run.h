@@ -1,8 +1,8 @@
-/* motion_cli.h: one motion analysis of a case, kept together so that `motion`, `run`
- * and `compare` share the pipeline: hydrodynamics -> mooring -> equations of motion ->
+/* motion_run.h: one motion analysis of a case, kept together so that `motion`, `run`
+ * and `compare` (and programs embedding the library) share the pipeline: hydrodynamics -> mooring -> equations of motion ->
  * natural frequencies -> (sea state) response statistics. */
-#ifndef LW_MOTION_CLI_H
-#define LW_MOTION_CLI_H
+#ifndef LW_MOTION_RUN_H
+#define LW_MOTION_RUN_H
 
 #include "analysis.h"
 #include "case.h"
@@ -56,7 +56,7 @@ typedef struct lw_motion_run {
                                   * at omega_n / critical; regular: linearised at omega_n */
     int n_warnings;
     lw_run_warning warnings[LW_MOTION_RUN_MAX_WARNINGS];
-    struct lw_drift_run *drift;   /* mean/slow drift, offset, line loads (drift_cli.h) */
+    struct lw_drift_run *drift;   /* mean/slow drift, offset, line loads (drift_run.h) */
     int borrowed_analysis;        /* the analysis belongs to an lw_analysis_pool */
     /* the spectrum integration's final partition at rest (with room for the three natural
      * frequencies after it): the offset pass starts its integration from it, so the nodes it
@@ -86,9 +86,6 @@ void lw_analysis_pool_free(lw_analysis_pool *pool);
 int lw_motion_run_compute_pooled(const lw_case *c, int with_response, lw_analysis_pool *pool,
                                  lw_motion_run *r, lw_error *err);
 int lw_motion_run_write(const lw_motion_run *r, const char *dir, lw_error *err);
-void lw_motion_run_print(const lw_case *c, const lw_motion_run *r);
-/* The run's warnings on stderr (callers print them even with -q). */
-void lw_motion_run_print_warnings(const lw_motion_run *r, int skip_static_lines);
 void lw_motion_run_free(lw_motion_run *r);
 
 /* The run's motions at any omega (rad/s): hydrodynamics evaluated there, eq. 39 solved. */

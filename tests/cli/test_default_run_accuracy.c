@@ -15,7 +15,7 @@
 #include "case.h"
 #include "harness.h"
 #include "lw_alloc.h"
-#include "motion_cli.h"
+#include "motion_run.h"
 #include "response.h"
 
 /* |H_r|^2 S of response q at omega, as the integrator defines it (response.h) */
@@ -59,7 +59,7 @@ int main(void)
            got->n_intervals);
     CHECK("fewer than 1500 evaluations (3148 from every grid point)",
           got->n_evaluations < 1500);
-    /* the offset pass starts its integration from the rest pass's partition (cmd_motion.c,
+    /* the offset pass starts its integration from the rest pass's partition (src/pipeline/motion_run.c,
      * warm_breaks): 1,557 solves in all, 1,887 from a cold start; the refined reference below
      * is a cold start, so it also checks that the warm start changes nothing beyond 1e-6 */
     printf("hydrodynamic solves in the whole run: %ld\n", lw_analysis_solved(r.analysis));

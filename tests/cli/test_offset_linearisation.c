@@ -22,11 +22,11 @@
 
 #include "case_yaml.h"
 #include "commands.h"
-#include "drift_cli.h"
+#include "drift_run.h"
 #include "harness.h"
 #include "lw_alloc.h"
 #include "mooring.h"
-#include "motion_cli.h"
+#include "motion_run.h"
 #include "offset.h"
 
 static const char case_fmt[] =
