@@ -5,6 +5,7 @@
 
 #include "version.h"
 #include "error.h"
+#include "lw_alloc.h"
 #include "case.h"
 #include "case_yaml.h"
 #include "hydro.h"
