@@ -63,7 +63,8 @@ typedef struct lw_case {
         double radiation_distance; /* X_R, m; 0 = automatic */
         int evanescent_modes;  /* 0 = automatic */
         int threads;           /* 0 = all cores */
-        int solver;            /* 0 auto (default), 1 condensed, 2 sparse (UMFPACK per frequency) */
+        int solver;            /* enum lw_fem_solver (hydro_fem.h): LW_FEM_SOLVER_AUTO (default),
+                                * _CONDENSED, _SPARSE (UMFPACK per frequency) */
         long max_unknowns;     /* largest FEM system allowed; 0 = sized to the machine's memory */
     } fem;
     int eigen_modes; /* 0 = automatic */

@@ -39,7 +39,11 @@ enum lw_fem_solver {
      * symmetric system on the free-surface, radiation-boundary and body nodes (LAPACK) */
     LW_FEM_SOLVER_CONDENSED = 0,
     /* the full sparse system: UMFPACK numeric factorisation per frequency (splu.h) */
-    LW_FEM_SOLVER_SPARSE = 1
+    LW_FEM_SOLVER_SPARSE = 1,
+    /* a case's choice (fem.solver: auto, the default): the pipeline picks one of the two by
+     * the number of frequencies it will solve (analysis.h, LW_ANALYSIS_SPARSE_BELOW); a plan
+     * refuses it */
+    LW_FEM_SOLVER_AUTO = 2
 };
 
 typedef struct lw_hydro_plan lw_hydro_plan;

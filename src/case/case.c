@@ -9,7 +9,9 @@
 
 #include "catenary.h"
 #include "dispersion.h"
+#include "hydro_fem.h"
 #include "lw_alloc.h"
+#include "water.h"
 
 void lw_case_defaults(lw_case *c)
 {
@@ -18,9 +20,10 @@ void lw_case_defaults(lw_case *c)
     memset(c, 0, sizeof *c);
     c->frequencies_hz = keep;
     c->probes = keep_probes;
-    c->water.density = 1000.0;
+    c->water.density = LW_FRESH_WATER_DENSITY;
     c->water.gravity = 9.81;
     c->method = LW_METHOD_FEM;
+    c->fem.solver = LW_FEM_SOLVER_AUTO;
     c->sea_state.spectrum = LW_SEA_NONE;
     c->sea_state.gamma = 3.3;
     c->damping.kinematic_viscosity = 1.0e-6;
@@ -89,9 +92,12 @@ static int validate_damping(const lw_case *c, const lw_case_locator *loc, lw_err
 int lw_case_validate(const lw_case *c, const lw_case_locator *loc, lw_error *err)
 {
     char where[1100];
-    RANGE("water.depth", c->water.depth, 0.0, 1.0e5, 1, "m");
-    RANGE("water.density", c->water.density, 0.0, 1.0e5, 1, "kg/m^3");
-    RANGE("water.gravity", c->water.gravity, 0.0, 1.0e3, 1, "m/s^2");
+    lw_water_fault wf; /* water.h: the limits every module checks */
+    if (lw_water_check(&c->water, &wf)) {
+        char key[32];
+        snprintf(key, sizeof key, "water.%s", wf.name);
+        RANGE(key, wf.value, 0.0, wf.max, 1, wf.unit);
+    }
     if (c->section.shape == LW_SHAPE_RECTANGLE) {
         RANGE("section.breadth", c->section.breadth, 0.0, 1.0e5, 1, "m");
         RANGE("section.draft", c->section.draft, 0.0, 1.0e5, 1, "m");

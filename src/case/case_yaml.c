@@ -21,6 +21,8 @@
 #include <string.h>
 #include <yaml.h>
 
+#include "hydro_fem.h" /* enum lw_fem_solver */
+
 #include "case_schema.h"
 #include "input_file.h"
 #include "lw_alloc.h"
@@ -1305,7 +1307,11 @@ static int convert(const raw_case *raw, lw_case *c, const lw_case_locator *loc, 
             c->fem.max_unknowns = *raw->fem->max_unknowns;
         if (raw->fem->solver) {
             static const char *const solvers[] = {"auto", "condensed", "sparse"};
-            LW_TRY(map_enum(raw->fem->solver, solvers, 3, &c->fem.solver, loc, "fem.solver", err));
+            static const int solver_values[] = {LW_FEM_SOLVER_AUTO, LW_FEM_SOLVER_CONDENSED,
+                                                LW_FEM_SOLVER_SPARSE};
+            int which = 0;
+            LW_TRY(map_enum(raw->fem->solver, solvers, 3, &which, loc, "fem.solver", err));
+            c->fem.solver = solver_values[which];
         }
     }
     if (raw->eigenfunction && raw->eigenfunction->modes)

@@ -238,9 +238,8 @@ int lw_analysis_create(lw_analysis **out, const lw_case *c, double max_hz, long 
             .setup_progress_user = (void *)"FEM set-up: condensing the interior",
             .assembly_progress_user = (void *)"FEM set-up: assembling",
         };
-        /* fem.solver: 0 auto, 1 condensed, 2 sparse */
-        if (c->fem.solver == 2 ||
-            (c->fem.solver == 0 && expected_solves < LW_ANALYSIS_SPARSE_BELOW))
+        if (c->fem.solver == LW_FEM_SOLVER_SPARSE ||
+            (c->fem.solver == LW_FEM_SOLVER_AUTO && expected_solves < LW_ANALYSIS_SPARSE_BELOW))
             opt.solver = LW_FEM_SOLVER_SPARSE;
         a->sparse = opt.solver == LW_FEM_SOLVER_SPARSE;
         st = lw_hydro_plan_create(&a->plan, a->mesh, &c->water, c->rotation_x, c->rotation_z,

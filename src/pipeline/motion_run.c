@@ -20,6 +20,11 @@
 #include "response.h"
 #include "spectrum.h"
 
+/* The solves a motion run expects when it builds its analysis: many (the RAO sweep, the
+ * spectra's adaptive integration, the natural frequencies, the drift table, typically 1,000 to
+ * 2,000), so fem.solver auto takes the condensed path (analysis.h, LW_ANALYSIS_SPARSE_BELOW). */
+#define LW_MOTION_RUN_EXPECTED_SOLVES 100000
+
 _Static_assert(LW_CASE_MAX_MOTION_LINES == LW_MOTION_MAX_LINES,
                "the case checks the motion analysis' line limit at its key");
 
@@ -71,7 +76,7 @@ static int motion_analysis(const lw_case *c, double mesh_hz, lw_analysis_pool *p
                            lw_motion_run *r, lw_error *err)
 {
     if (!pool || c->n_frequencies <= 0)
-        return lw_hydro_prepare(c, 100000, mesh_hz, &r->analysis, err);
+        return lw_hydro_prepare(c, LW_MOTION_RUN_EXPECTED_SOLVES, mesh_hz, &r->analysis, err);
     double max_hz = fmax(c->frequencies_hz[c->n_frequencies - 1], mesh_hz);
     for (int i = 0; i < pool->n; ++i)
         if (same_analysis(c, &pool->entry[i].key, max_hz, pool->entry[i].max_hz)) {
@@ -79,7 +84,7 @@ static int motion_analysis(const lw_case *c, double mesh_hz, lw_analysis_pool *p
             r->borrowed_analysis = 1;
             return LW_OK;
         }
-    LW_TRY(lw_hydro_prepare(c, 100000, mesh_hz, &r->analysis, err));
+    LW_TRY(lw_hydro_prepare(c, LW_MOTION_RUN_EXPECTED_SOLVES, mesh_hz, &r->analysis, err));
     if (pool->n < LW_ANALYSIS_POOL_MAX) {
         pool->entry[pool->n].analysis = r->analysis;
         pool->entry[pool->n].key = *c;

@@ -52,6 +52,7 @@
 #include "dispersion.h"
 #include "linearisation.h"
 #include "lw_alloc.h"
+#include "water.h"
 #include "roll_damping.h"
 #include "terminal.h"
 
@@ -70,7 +71,7 @@ void lw_terminal_shore_name(const lw_terminal_shore *s, char *buf, int size)
 void lw_terminal_params_defaults(lw_terminal_params *p)
 {
     memset(p, 0, sizeof *p);
-    p->water = (lw_water){.depth = 14.0, .density = 1025.0, .gravity = 9.81};
+    p->water = (lw_water){.depth = 14.0, .density = LW_SEA_WATER_DENSITY, .gravity = 9.81};
     p->breakwater = (lw_breakwater){.length = 800.0, .distance_from_coast = 600.0,
                                     .crest_height = 2.0, .crest_width = 5.0,
                                     .seaward_slope = 1.0 / 1.5, .type = LW_BREAKWATER_RUBBLE_MOUND,

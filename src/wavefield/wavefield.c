@@ -13,6 +13,7 @@
 #include "lw_alloc.h"
 #include "sommerfeld.h"
 #include "strip_bem.h"
+#include "water.h"
 
 /* Solved strip BEMs of one wave field, keyed by (k, theta), replaced round robin.  A handle is a
  * few kB; 256 slots hold every (frequency, direction, transmitted direction) of a sea state's
@@ -44,25 +45,12 @@ void lw_wavefield_set_progress(lw_wavefield *wf, lw_progress_fn fn, void *user)
 void lw_wavefield_params_defaults(lw_wavefield_params *p)
 {
     memset(p, 0, sizeof *p);
-    p->water.density = 1025.0;
+    p->water.density = LW_SEA_WATER_DENSITY;
     p->water.gravity = 9.81;
     p->breakwater.type = LW_BREAKWATER_RUBBLE_MOUND;
     p->breakwater.reflection = 1.0;
     p->coast.type = LW_COAST_BEACH;
     lw_sea_state_defaults(&p->sea_state);
-}
-
-static int check_water(const lw_water *w, lw_error *err)
-{
-    if (!(w->depth > 0 && w->depth <= 1.0e4))
-        return lw_fail(err, LW_EINVAL, "water.depth = %g m: must be in (0, 10000]", w->depth);
-    if (!(w->gravity > 0 && w->gravity <= 100))
-        return lw_fail(err, LW_EINVAL, "water.gravity = %g m/s^2: must be in (0, 100]",
-                       w->gravity);
-    if (!(w->density > 0 && w->density <= 2.0e4))
-        return lw_fail(err, LW_EINVAL, "water.density = %g kg/m^3: must be in (0, 20000]",
-                       w->density);
-    return LW_OK;
 }
 
 static int check_breakwater(const lw_breakwater *b, double depth, lw_error *err)
@@ -134,7 +122,7 @@ static int check_direction(double deg, const char *key, int index, lw_error *err
 
 int lw_wavefield_params_validate(const lw_wavefield_params *p, lw_error *err)
 {
-    LW_TRY(check_water(&p->water, err));
+    LW_TRY(lw_water_validate(&p->water, err));
     LW_TRY(check_breakwater(&p->breakwater, p->water.depth, err));
     LW_TRY(check_coast(&p->coast, err));
     const lw_regular_waves *r = &p->regular;
@@ -202,7 +190,7 @@ int lw_wavefield_create(lw_wavefield **wf, const lw_water *water,
                         const lw_breakwater *breakwater, const lw_coast *coast, lw_error *err)
 {
     *wf = NULL;
-    LW_TRY(check_water(water, err));
+    LW_TRY(lw_water_validate(water, err));
     LW_TRY(check_breakwater(breakwater, water->depth, err));
     LW_TRY(check_coast(coast, err));
     lw_wavefield *w = lw_calloc(1, sizeof *w);
