@@ -5,7 +5,7 @@
 #ifndef LW_BODY_H
 #define LW_BODY_H
 
-#include "lw_error.h" /* before hydro_types.h, which uses lw_error */
+#include "lw_error.h"
 #include "hydro_types.h"
 
 typedef struct lw_body {

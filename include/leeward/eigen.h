@@ -5,7 +5,6 @@
 #ifndef LW_EIGEN_H
 #define LW_EIGEN_H
 
-/* lw_error.h first: hydro_types.h uses lw_error without including it */
 #include "lw_error.h"
 #include "hydro_types.h"
 

@@ -13,7 +13,7 @@
 #ifndef LW_HYDRO_FEM_H
 #define LW_HYDRO_FEM_H
 
-#include "lw_error.h" /* before hydro_types.h, which uses lw_error */
+#include "lw_error.h"
 #include "hydro_types.h"
 #include "mesh.h"
 #include "progress.h"

@@ -4,7 +4,7 @@
 #ifndef LW_HYDRO_OUTPUT_H
 #define LW_HYDRO_OUTPUT_H
 
-#include "lw_error.h" /* before hydro_types.h, which uses lw_error */
+#include "lw_error.h"
 #include "hydro_types.h"
 
 /* Write DIR/coefficients.csv atomically (all rows or no file). */

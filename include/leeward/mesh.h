@@ -6,7 +6,7 @@
 #ifndef LW_MESH_H
 #define LW_MESH_H
 
-#include "lw_error.h" /* before hydro_types.h, which uses lw_error */
+#include "lw_error.h"
 #include "hydro_types.h"
 
 enum lw_boundary {

@@ -13,7 +13,7 @@
 
 #include <complex.h>
 
-#include "lw_error.h" /* before hydro_types.h, which uses lw_error */
+#include "lw_error.h"
 #include "hydro_types.h"
 #include "body.h"
 

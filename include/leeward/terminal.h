@@ -143,7 +143,7 @@ typedef struct lw_local_wave {
 } lw_local_wave;
 
 /* First-order forces (modes 1..6 in force[0..5]) from the local waves at every strip at
- * omega (wavenumber k): see terminal_strip.c for the strip-theory model. */
+ * omega (wavenumber k): see terminal_hull.c for the strip-theory model. */
 void lw_terminal_strip_forces(const lw_terminal_hull *hull, const lw_water *water, double omega,
                               double k, const lw_local_wave *waves, double complex force[6]);
 

@@ -3,7 +3,7 @@
 #ifndef LW_WATER_H
 #define LW_WATER_H
 
-#include "lw_error.h" /* before hydro_types.h, which uses lw_error */
+#include "lw_error.h"
 #include "hydro_types.h"
 
 /* Upper limits (each quantity must also be finite and > 0):

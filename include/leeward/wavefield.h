@@ -43,7 +43,7 @@
 #include <complex.h>
 
 #include "progress.h"
-#include "lw_error.h" /* before hydro_types.h, which uses lw_error without including it */
+#include "lw_error.h"
 #include "hydro_types.h"
 #include "seastate_components.h"
 #include "transmission.h"

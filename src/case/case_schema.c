@@ -2,6 +2,8 @@
  * a user may write is here; libcyaml refuses the rest. */
 #include "case_schema.h"
 
+#include "terminal.h" /* LW_TERMINAL_MAX_LIST: the study lists are copied into its arrays */
+
 #define OPT (CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL)
 
 static const cyaml_schema_field_t point_fields[] = {
@@ -197,10 +199,10 @@ static const cyaml_schema_field_t terminal_mooring_fields[] = {
 static const cyaml_schema_value_t string_entry = {
     CYAML_VALUE_STRING(CYAML_FLAG_POINTER, char, 1, 64)};
 static const cyaml_schema_field_t study_fields[] = {
-    CYAML_FIELD_SEQUENCE("breakwater_lengths", OPT, raw_study, breakwater_lengths, &float_entry, 1, 8),
-    CYAML_FIELD_SEQUENCE("crest_heights", OPT, raw_study, crest_heights, &float_entry, 1, 8),
-    CYAML_FIELD_SEQUENCE("shores", OPT, raw_study, shores, &string_entry, 1, 8),
-    CYAML_FIELD_SEQUENCE("directions_deg", OPT, raw_study, directions_deg, &float_entry, 1, 8),
+    CYAML_FIELD_SEQUENCE("breakwater_lengths", OPT, raw_study, breakwater_lengths, &float_entry, 1, LW_TERMINAL_MAX_LIST),
+    CYAML_FIELD_SEQUENCE("crest_heights", OPT, raw_study, crest_heights, &float_entry, 1, LW_TERMINAL_MAX_LIST),
+    CYAML_FIELD_SEQUENCE("shores", OPT, raw_study, shores, &string_entry, 1, LW_TERMINAL_MAX_LIST),
+    CYAML_FIELD_SEQUENCE("directions_deg", OPT, raw_study, directions_deg, &float_entry, 1, LW_TERMINAL_MAX_LIST),
     CYAML_FIELD_END};
 static const cyaml_schema_field_t transfer_fields[] = {
     CYAML_FIELD_FLOAT_PTR("from_hz", OPT, raw_transfer, from_hz),

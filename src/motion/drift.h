@@ -24,7 +24,7 @@
 
 #include <complex.h>
 
-#include "lw_error.h" /* before hydro_types.h */
+#include "lw_error.h"
 #include "hydro_types.h"
 
 /* Near-field terms, per unit length per m^2 of amplitude: [0] sway N/m, [1] heave N/m,
