@@ -98,3 +98,14 @@ int lw_input_read(const char *path, size_t max_bytes, const char *what, char **t
     *length = n;
     return LW_OK;
 }
+
+int lw_input_read_parsed(const char *path, size_t max_bytes, const char *what,
+                         lw_input_parse_fn parse, void *out, lw_error *err)
+{
+    char *text = NULL;
+    size_t n = 0;
+    LW_TRY(lw_input_read(path, max_bytes, what, &text, &n, err));
+    int st = parse(out, text, n, path, err);
+    lw_free(text);
+    return st;
+}

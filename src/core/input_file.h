@@ -21,4 +21,12 @@
 int lw_input_read(const char *path, size_t max_bytes, const char *what, char **text,
                   size_t *length, lw_error *err);
 
+/* A whole-file reader: path read as lw_input_read does, then parsed into out by
+ * parse(out, text, length, path, err); the text is freed either way.  The table readers
+ * (lw_measured_read, lw_climate_read) are this with their own parser. */
+typedef int (*lw_input_parse_fn)(void *out, const char *text, size_t length, const char *name,
+                                 lw_error *err);
+int lw_input_read_parsed(const char *path, size_t max_bytes, const char *what,
+                         lw_input_parse_fn parse, void *out, lw_error *err);
+
 #endif

@@ -125,15 +125,16 @@ int lw_measured_parse(lw_measured_table *t, const char *text, size_t length, con
     return LW_OK;
 }
 
+static int parse_measured(void *t, const char *text, size_t n, const char *name, lw_error *err)
+{
+    return lw_measured_parse(t, text, n, name, err);
+}
+
 int lw_measured_read(lw_measured_table *t, const char *path, lw_error *err)
 {
     memset(t, 0, sizeof *t);
-    char *text = NULL;
-    size_t n = 0;
-    LW_TRY(lw_input_read(path, LW_MEASURED_FILE_MAX_BYTES, "measured data", &text, &n, err));
-    int st = lw_measured_parse(t, text, n, path, err);
-    lw_free(text);
-    return st;
+    return lw_input_read_parsed(path, LW_MEASURED_FILE_MAX_BYTES, "measured data", parse_measured,
+                                t, err);
 }
 
 void lw_measured_free(lw_measured_table *t)

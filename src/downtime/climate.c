@@ -196,15 +196,16 @@ fail:
     return status;
 }
 
+static int parse_climate(void *c, const char *text, size_t n, const char *name, lw_error *err)
+{
+    return lw_climate_parse(c, text, n, name, err);
+}
+
 int lw_climate_read(lw_climate *c, const char *path, lw_error *err)
 {
     memset(c, 0, sizeof *c);
-    char *text = NULL;
-    size_t n = 0;
-    LW_TRY(lw_input_read(path, LW_CLIMATE_FILE_MAX_BYTES, "wave-climate table", &text, &n, err));
-    int st = lw_climate_parse(c, text, n, path, err);
-    lw_free(text);
-    return st;
+    return lw_input_read_parsed(path, LW_CLIMATE_FILE_MAX_BYTES, "wave-climate table",
+                                parse_climate, c, err);
 }
 
 void lw_climate_free(lw_climate *c)

@@ -236,6 +236,36 @@ static int read_mesh_format(reader *r)
     return expect_end(r, "$MeshFormat", "$EndMeshFormat", open);
 }
 
+/* One entry of a counted section: line i (of n) is r->cur, its place entries[i]. */
+typedef int (*section_entry_fn)(reader *r, void *entries, long i, long n);
+
+/* A counted section ($PhysicalNames, $Nodes, $Elements) after its header line: the count,
+ * a zeroed array of cap entries of size bytes (*mem, note 2), entry() per line, *n_out the
+ * entries read so far, then the end line.  what names the entries in the count and memory
+ * messages ("physical names"), read in the end-of-file one ("names"). */
+static int read_section(reader *r, const char *section, const char *end_tag, const char *what,
+                        const char *read, size_t size, section_entry_fn entry, void **mem,
+                        long *n_out)
+{
+    int open = r->line_no;
+    long n = 0, cap = 0;
+    LW_TRY(read_count(r, section, what, &n, &cap));
+    *mem = lw_calloc((size_t)cap, size);
+    if (!*mem)
+        return lw_fail(r->err, LW_ENOMEM, "%s: out of memory for %ld %s", r->name, n, what);
+    *n_out = 0;
+    for (long i = 0; i < n; ++i) {
+        if (!next_line(r))
+            return perr(r, r->line_no, LW_EPARSE, "unexpected end of file in %s, %ld of %ld %s read",
+                        section, i, n, read);
+        if (i >= cap) /* cannot happen: cap = min(count, lines left) (note 2) */
+            return perr(r, r->line_no, LW_EPARSE, "unexpected end of file (%ld entries expected)", n);
+        LW_TRY(entry(r, *mem, i, n));
+        *n_out = i + 1;
+    }
+    return expect_end(r, section, end_tag, open);
+}
+
 static int cmp_phys(const void *a, const void *b)
 {
     const gphys *p = a, *q = b;
@@ -246,113 +276,103 @@ static int cmp_phys(const void *a, const void *b)
     return p->line < q->line ? -1 : (p->line > q->line);
 }
 
+static int physical_name_entry(reader *r, void *entries, long i, long n)
+{
+    gphys *ph = entries;
+    /* dim tag "name": the name may hold blanks, so this line is parsed by hand */
+    char *p = r->cur, *end;
+    long long dim, tag;
+    errno = 0;
+    dim = strtoll(p, &end, 10);
+    int ok = end != p && is_space(*end) && errno != ERANGE;
+    p = end;
+    if (ok) {
+        errno = 0;
+        tag = strtoll(p, &end, 10);
+        ok = end != p && is_space(*end) && errno != ERANGE;
+        p = end;
+    }
+    if (!ok)
+        return perr(r, r->line_no, LW_EPARSE,
+                    "$PhysicalNames: expected 'dim tag \"name\"' (%ld of %ld), found '%.40s'", i + 1, n,
+                    r->cur);
+    if (dim < 0 || dim > 3 || tag < 1 || tag > INT_MAX)
+        return perr(r, r->line_no, LW_EPARSE,
+                    "$PhysicalNames: dimension %lld (must be 0..3) or tag %lld (must be >= 1) out of range",
+                    dim, tag);
+    while (is_space(*p))
+        p++;
+    char *q = p + strlen(p);
+    while (q > p && is_space(q[-1]))
+        q--;
+    if (q - p < 2 || *p != '"' || q[-1] != '"')
+        return perr(r, r->line_no, LW_EPARSE, "$PhysicalNames: the name must be in double quotes, found '%.40s'",
+                    p);
+    p++;
+    q--;
+    size_t len = (size_t)(q - p);
+    gphys *g = &ph[i];
+    g->dim = (int)dim;
+    g->tag = (int)tag;
+    g->line = r->line_no;
+    memcpy(g->name, p, len < NAME_KEEP ? len : NAME_KEEP);
+    g->name[len < NAME_KEEP ? len : NAME_KEEP] = '\0';
+    g->boundary = 0;
+    for (int b = LW_BND_FREE_SURFACE; b <= LW_BND_RADIATION_RIGHT; ++b)
+        if (len == strlen(boundary_names[b]) && memcmp(p, boundary_names[b], len) == 0)
+            g->boundary = b;
+    return LW_OK;
+}
+
 static int read_physical_names(reader *r, gphys **out, long *n_out)
 {
-    int open = r->line_no;
-    long n, cap;
-    LW_TRY(read_count(r, "$PhysicalNames", "physical names", &n, &cap));
-    gphys *ph = lw_calloc((size_t)cap, sizeof *ph);
-    if (!ph)
-        return lw_fail(r->err, LW_ENOMEM, "%s: out of memory for %ld physical names", r->name, n);
-    *out = ph;
-    *n_out = 0;
-    for (long i = 0; i < n; ++i) {
-        if (!next_line(r))
-            return perr(r, r->line_no, LW_EPARSE,
-                        "unexpected end of file in $PhysicalNames, %ld of %ld names read", i, n);
-        if (i >= cap) /* cannot happen: cap = min(count, lines left) (note 2) */
-            return perr(r, r->line_no, LW_EPARSE, "unexpected end of file (%ld entries expected)", n);
-        /* dim tag "name": the name may hold blanks, so this line is parsed by hand */
-        char *p = r->cur, *end;
-        long long dim, tag;
-        errno = 0;
-        dim = strtoll(p, &end, 10);
-        int ok = end != p && is_space(*end) && errno != ERANGE;
-        p = end;
-        if (ok) {
-            errno = 0;
-            tag = strtoll(p, &end, 10);
-            ok = end != p && is_space(*end) && errno != ERANGE;
-            p = end;
-        }
-        if (!ok)
-            return perr(r, r->line_no, LW_EPARSE,
-                        "$PhysicalNames: expected 'dim tag \"name\"' (%ld of %ld), found '%.40s'", i + 1, n,
-                        r->cur);
-        if (dim < 0 || dim > 3 || tag < 1 || tag > INT_MAX)
-            return perr(r, r->line_no, LW_EPARSE,
-                        "$PhysicalNames: dimension %lld (must be 0..3) or tag %lld (must be >= 1) out of range",
-                        dim, tag);
-        while (is_space(*p))
-            p++;
-        char *q = p + strlen(p);
-        while (q > p && is_space(q[-1]))
-            q--;
-        if (q - p < 2 || *p != '"' || q[-1] != '"')
-            return perr(r, r->line_no, LW_EPARSE, "$PhysicalNames: the name must be in double quotes, found '%.40s'",
-                        p);
-        p++;
-        q--;
-        size_t len = (size_t)(q - p);
-        gphys *g = &ph[i];
-        g->dim = (int)dim;
-        g->tag = (int)tag;
-        g->line = r->line_no;
-        memcpy(g->name, p, len < NAME_KEEP ? len : NAME_KEEP);
-        g->name[len < NAME_KEEP ? len : NAME_KEEP] = '\0';
-        g->boundary = 0;
-        for (int b = LW_BND_FREE_SURFACE; b <= LW_BND_RADIATION_RIGHT; ++b)
-            if (len == strlen(boundary_names[b]) && memcmp(p, boundary_names[b], len) == 0)
-                g->boundary = b;
-        *n_out = i + 1;
+    void *mem = NULL;
+    int st = read_section(r, "$PhysicalNames", "$EndPhysicalNames", "physical names", "names",
+                          sizeof(gphys), physical_name_entry, &mem, n_out);
+    if (mem)
+        *out = mem;
+    return st;
+}
+
+static int node_entry(reader *r, void *entries, long i, long n)
+{
+    gnode *nd = entries;
+    tokenize(r);
+    if (r->ntok != 4)
+        return perr(r, r->line_no, LW_EPARSE,
+                    "$Nodes: expected 'tag x y z' (node %ld of %ld), found %d fields", i + 1, n,
+                    r->ntok > MAX_TOKENS ? MAX_TOKENS : r->ntok);
+    long long tag;
+    double x, y, z;
+    if (!parse_ll(r->tok[0], &tag) || tag < 1)
+        return perr(r, r->line_no, LW_EPARSE, "$Nodes: bad node tag '%.40s' (must be an integer >= 1)",
+                    r->tok[0]);
+    for (int k = 1; k <= 3; ++k) {
+        double *dst = k == 1 ? &x : k == 2 ? &y : &z;
+        if (!parse_double(r->tok[k], dst))
+            return perr(r, r->line_no, LW_EPARSE, "$Nodes: node %lld: bad coordinate '%.40s' (must be a finite number)",
+                        tag, r->tok[k]);
     }
-    return expect_end(r, "$PhysicalNames", "$EndPhysicalNames", open);
+    if (fabs(z) > GEOM_TOL_REL * (1.0 + fabs(x) + fabs(y)))
+        return perr(r, r->line_no, LW_EPARSE,
+                    "$Nodes: node %lld has Gmsh z = %g: the section must lie in the plane z = 0 "
+                    "(its vertical coordinate is Gmsh y)", tag, z);
+    nd[i].tag = tag;
+    nd[i].x = x;
+    nd[i].y = y;
+    nd[i].line = r->line_no;
+    nd[i].new_index = -1;
+    return LW_OK;
 }
 
 static int read_nodes(reader *r, gnode **out, long *n_out)
 {
-    int open = r->line_no;
-    long n, cap;
-    LW_TRY(read_count(r, "$Nodes", "nodes", &n, &cap));
-    gnode *nd = lw_calloc((size_t)cap, sizeof *nd);
-    if (!nd)
-        return lw_fail(r->err, LW_ENOMEM, "%s: out of memory for %ld nodes", r->name, n);
-    *out = nd;
-    *n_out = 0;
-    for (long i = 0; i < n; ++i) {
-        if (!next_line(r))
-            return perr(r, r->line_no, LW_EPARSE, "unexpected end of file in $Nodes, %ld of %ld nodes read", i,
-                        n);
-        if (i >= cap) /* cannot happen: cap = min(count, lines left) (note 2) */
-            return perr(r, r->line_no, LW_EPARSE, "unexpected end of file (%ld entries expected)", n);
-        tokenize(r);
-        if (r->ntok != 4)
-            return perr(r, r->line_no, LW_EPARSE,
-                        "$Nodes: expected 'tag x y z' (node %ld of %ld), found %d fields", i + 1, n,
-                        r->ntok > MAX_TOKENS ? MAX_TOKENS : r->ntok);
-        long long tag;
-        double x, y, z;
-        if (!parse_ll(r->tok[0], &tag) || tag < 1)
-            return perr(r, r->line_no, LW_EPARSE, "$Nodes: bad node tag '%.40s' (must be an integer >= 1)",
-                        r->tok[0]);
-        for (int k = 1; k <= 3; ++k) {
-            double *dst = k == 1 ? &x : k == 2 ? &y : &z;
-            if (!parse_double(r->tok[k], dst))
-                return perr(r, r->line_no, LW_EPARSE, "$Nodes: node %lld: bad coordinate '%.40s' (must be a finite number)",
-                            tag, r->tok[k]);
-        }
-        if (fabs(z) > GEOM_TOL_REL * (1.0 + fabs(x) + fabs(y)))
-            return perr(r, r->line_no, LW_EPARSE,
-                        "$Nodes: node %lld has Gmsh z = %g: the section must lie in the plane z = 0 "
-                        "(its vertical coordinate is Gmsh y)", tag, z);
-        nd[i].tag = tag;
-        nd[i].x = x;
-        nd[i].y = y;
-        nd[i].line = r->line_no;
-        nd[i].new_index = -1;
-        *n_out = i + 1;
-    }
-    return expect_end(r, "$Nodes", "$EndNodes", open);
+    void *mem = NULL;
+    int st = read_section(r, "$Nodes", "$EndNodes", "nodes", "nodes",
+                          sizeof(gnode), node_entry, &mem, n_out);
+    if (mem)
+        *out = mem;
+    return st;
 }
 
 static const char *element_type_name(long long type)
@@ -374,73 +394,68 @@ static const char *element_type_name(long long type)
     }
 }
 
+static int element_entry(reader *r, void *entries, long i, long n)
+{
+    gelem *el = entries;
+    tokenize(r);
+    long long tag, type, ntags;
+    if (r->ntok < 3 || r->ntok > MAX_TOKENS || !parse_ll(r->tok[0], &tag) ||
+        !parse_ll(r->tok[1], &type) || !parse_ll(r->tok[2], &ntags))
+        return perr(r, r->line_no, LW_EPARSE,
+                    "$Elements: expected 'tag type ntags tags... nodes...' (element %ld of %ld), found '%.40s'",
+                    i + 1, n, r->ntok > 0 ? r->tok[0] : "");
+    if (tag < 1)
+        return perr(r, r->line_no, LW_EPARSE, "$Elements: element tag %lld (must be >= 1)", tag);
+    int nn = type == GMSH_QUAD8 ? 8 : type == GMSH_LINE3 ? 3 : type == GMSH_POINT ? 1 : 0;
+    if (nn == 0)
+        return perr(r, r->line_no, LW_ENOTSUP,
+                    "element %lld has type %lld (%s), which is not supported: leeward reads 8-node "
+                    "quadrangles (type 16), 3-node lines (type 8) and points (type 15, ignored); "
+                    "mesh with Mesh.ElementOrder = 2; Mesh.SecondOrderIncomplete = 1; and recombined quads",
+                    tag, type, element_type_name(type));
+    if (ntags < 0 || ntags > MAX_ELEM_TAGS)
+        return perr(r, r->line_no, LW_EPARSE, "$Elements: element %lld has %lld tags (allowed 0..%d)", tag,
+                    ntags, MAX_ELEM_TAGS);
+    int want = 3 + (int)ntags + nn;
+    if (r->ntok != want)
+        return perr(r, r->line_no, LW_EPARSE,
+                    "$Elements: element %lld (%s, %lld tags) needs %d fields, found %d", tag,
+                    element_type_name(type), ntags, want, r->ntok);
+    long long phys = 0;
+    for (int k = 0; k < ntags; ++k) {
+        long long v;
+        if (!parse_ll(r->tok[3 + k], &v))
+            return perr(r, r->line_no, LW_EPARSE, "$Elements: element %lld: bad tag '%.40s'", tag,
+                        r->tok[3 + k]);
+        if (k == 0)
+            phys = v;
+    }
+    if (phys < 0 || phys > INT_MAX)
+        return perr(r, r->line_no, LW_EPARSE, "$Elements: element %lld: physical tag %lld (must be >= 0)",
+                    tag, phys);
+    gelem *e = &el[i];
+    e->tag = tag;
+    e->type = (int)type;
+    e->line = r->line_no;
+    e->phys = (int)phys;
+    for (int k = 0; k < nn; ++k) {
+        long long v;
+        if (!parse_ll(r->tok[3 + ntags + k], &v) || v < 1)
+            return perr(r, r->line_no, LW_EPARSE, "$Elements: element %lld: bad node tag '%.40s'", tag,
+                        r->tok[3 + ntags + k]);
+        e->nodes[k] = v;
+    }
+    return LW_OK;
+}
+
 static int read_elements(reader *r, gelem **out, long *n_out)
 {
-    int open = r->line_no;
-    long n, cap;
-    LW_TRY(read_count(r, "$Elements", "elements", &n, &cap));
-    gelem *el = lw_calloc((size_t)cap, sizeof *el);
-    if (!el)
-        return lw_fail(r->err, LW_ENOMEM, "%s: out of memory for %ld elements", r->name, n);
-    *out = el;
-    *n_out = 0;
-    for (long i = 0; i < n; ++i) {
-        if (!next_line(r))
-            return perr(r, r->line_no, LW_EPARSE,
-                        "unexpected end of file in $Elements, %ld of %ld elements read", i, n);
-        if (i >= cap) /* cannot happen: cap = min(count, lines left) (note 2) */
-            return perr(r, r->line_no, LW_EPARSE, "unexpected end of file (%ld entries expected)", n);
-        tokenize(r);
-        long long tag, type, ntags;
-        if (r->ntok < 3 || r->ntok > MAX_TOKENS || !parse_ll(r->tok[0], &tag) ||
-            !parse_ll(r->tok[1], &type) || !parse_ll(r->tok[2], &ntags))
-            return perr(r, r->line_no, LW_EPARSE,
-                        "$Elements: expected 'tag type ntags tags... nodes...' (element %ld of %ld), found '%.40s'",
-                        i + 1, n, r->ntok > 0 ? r->tok[0] : "");
-        if (tag < 1)
-            return perr(r, r->line_no, LW_EPARSE, "$Elements: element tag %lld (must be >= 1)", tag);
-        int nn = type == GMSH_QUAD8 ? 8 : type == GMSH_LINE3 ? 3 : type == GMSH_POINT ? 1 : 0;
-        if (nn == 0)
-            return perr(r, r->line_no, LW_ENOTSUP,
-                        "element %lld has type %lld (%s), which is not supported: leeward reads 8-node "
-                        "quadrangles (type 16), 3-node lines (type 8) and points (type 15, ignored); "
-                        "mesh with Mesh.ElementOrder = 2; Mesh.SecondOrderIncomplete = 1; and recombined quads",
-                        tag, type, element_type_name(type));
-        if (ntags < 0 || ntags > MAX_ELEM_TAGS)
-            return perr(r, r->line_no, LW_EPARSE, "$Elements: element %lld has %lld tags (allowed 0..%d)", tag,
-                        ntags, MAX_ELEM_TAGS);
-        int want = 3 + (int)ntags + nn;
-        if (r->ntok != want)
-            return perr(r, r->line_no, LW_EPARSE,
-                        "$Elements: element %lld (%s, %lld tags) needs %d fields, found %d", tag,
-                        element_type_name(type), ntags, want, r->ntok);
-        long long phys = 0;
-        for (int k = 0; k < ntags; ++k) {
-            long long v;
-            if (!parse_ll(r->tok[3 + k], &v))
-                return perr(r, r->line_no, LW_EPARSE, "$Elements: element %lld: bad tag '%.40s'", tag,
-                            r->tok[3 + k]);
-            if (k == 0)
-                phys = v;
-        }
-        if (phys < 0 || phys > INT_MAX)
-            return perr(r, r->line_no, LW_EPARSE, "$Elements: element %lld: physical tag %lld (must be >= 0)",
-                        tag, phys);
-        gelem *e = &el[i];
-        e->tag = tag;
-        e->type = (int)type;
-        e->line = r->line_no;
-        e->phys = (int)phys;
-        for (int k = 0; k < nn; ++k) {
-            long long v;
-            if (!parse_ll(r->tok[3 + ntags + k], &v) || v < 1)
-                return perr(r, r->line_no, LW_EPARSE, "$Elements: element %lld: bad node tag '%.40s'", tag,
-                            r->tok[3 + ntags + k]);
-            e->nodes[k] = v;
-        }
-        *n_out = i + 1;
-    }
-    return expect_end(r, "$Elements", "$EndElements", open);
+    void *mem = NULL;
+    int st = read_section(r, "$Elements", "$EndElements", "elements", "elements",
+                          sizeof(gelem), element_entry, &mem, n_out);
+    if (mem)
+        *out = mem;
+    return st;
 }
 
 /* Skip an unknown section up to its $End line. */
