@@ -167,9 +167,9 @@ static const bad_input catalogue[] = {
      NULL, 3, {"case.yaml:2:29:", "key 'section.breadth' = -Infinity m", "not a finite number"}},
     /* ---- depth and draft */
     {"negative depth", "hydro", "water: {depth: -1.0}\n", NULL, 3,
-     {"case.yaml:1:9:", "key 'water.depth' = -1", "above 0 to 100000 m"}},
+     {"case.yaml:1:9:", "key 'water.depth' = -1", "above 0 to 11000 m"}},
     {"zero depth", "hydro", "water: {depth: 0}\n", NULL, 3,
-     {"case.yaml:1:9:", "key 'water.depth' = 0", "above 0 to 100000 m"}},
+     {"case.yaml:1:9:", "key 'water.depth' = 0", "above 0 to 11000 m"}},
     {"draft equal to depth", "hydro",
      "water: {depth: 1.0}\nsection: {shape: rectangle, breadth: 1.0, draft: 1.0}\n" FREQ, NULL, 4,
      {"case.yaml:2:43:", "key 'section.draft' = 1 m", "draft < depth"}},
