@@ -1,12 +1,15 @@
 #!/bin/bash
-# test_embed.sh BUILD_DIR LEEWARD CC (issue 16 point 5): libleeward installed with
+# test_embed.sh BUILD_DIR LEEWARD CC [B_SANITIZE] (issue 16 point 5): libleeward installed with
 # `meson install --destdir` into a temporary folder, a small program (embed_hydro.c) compiled
 # against the installed headers and library only (pkg-config with PKG_CONFIG_PATH into the
 # destdir; nothing from the source tree or the build folder), linked to the shared and to the
 # static library, run on a case; its heave added mass per frequency must be the CLI's
 # coefficients.csv column mu_22, and the installed headers must compile on their own.
 set -u
-build=$1 leeward=$2 cc=$3
+build=$1 leeward=$2 cc=$3 sanitize=${4:-none}
+# a library built with -Db_sanitize needs the program built with the same runtime
+san=""
+[ "$sanitize" != none ] && san="-fsanitize=$sanitize"
 here=$(cd "$(dirname "$0")" && pwd)
 passed=0 failed=0
 ok() { echo "ok: $1"; passed=$((passed + 1)); }
@@ -43,13 +46,13 @@ done
 
 # the program: only the installed headers (cflags) and library (libs); -Wl,-rpath so the
 # shared build runs the installed libleeward.so, not the build folder's
-if "$cc" -std=c11 -Wall -Wextra -Werror $cflags "$here/embed_hydro.c" -o "$tmp/embed_shared" \
+if "$cc" -std=c11 -Wall -Wextra -Werror $san $cflags "$here/embed_hydro.c" -o "$tmp/embed_shared" \
      $libs -Wl,-rpath,"$libdir" 2>"$tmp/cc.log"
 then ok "embed_hydro compiled and linked to the installed shared library"
 else cat "$tmp/cc.log"; bad "embed_hydro against the shared library"; finish; fi
 if ldd "$tmp/embed_shared" | grep -q "$tmp/root.*libleeward"; then ok "it loads the installed libleeward.so"
 else ldd "$tmp/embed_shared"; bad "embed_hydro does not load the installed libleeward.so"; fi
-if "$cc" -std=c11 -Wall -Wextra -Werror $cflags "$here/embed_hydro.c" -o "$tmp/embed_static" \
+if "$cc" -std=c11 -Wall -Wextra -Werror $san $cflags "$here/embed_hydro.c" -o "$tmp/embed_static" \
      -Wl,-Bstatic -lleeward -Wl,-Bdynamic $(echo "$static_libs" | sed 's/ -lleeward\b//') \
      2>"$tmp/cc_static.log"
 then ok "embed_hydro linked to the installed static library"
