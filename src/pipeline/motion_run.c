@@ -1,7 +1,7 @@
 /* motion_run.c: one motion analysis of a case (motion_run.h), the library half of `leeward
  * motion` and `leeward run`: the moored section's equations of motion (RAOs, moored K_r/K_t,
  * line tensions, natural frequencies) and, with a sea state, response spectra and significant
- * values; the tables for a person are printed by src/cli/cmd_motion.c. */
+ * values; the tables for a person are printed by src/cli/motion_commands.c. */
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>

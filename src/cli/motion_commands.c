@@ -1,4 +1,4 @@
-/* cmd_motion.c: `leeward motion` and `leeward run`: the motion run of the case (the
+/* motion_commands.c: `leeward motion` and `leeward run`: the motion run of the case (the
  * pipeline's motion_run.c) written, printed for a person, summarised and plotted. */
 #include <math.h>
 #include <stdio.h>
