@@ -1,5 +1,5 @@
 // flume_pontoon.geo: fluid region around the wave-flume pontoon of
-// /work/shared/reference-data.md section A (Sannasiraj, Sundar & Sundaravadivelu 1998):
+// docs/reference-data.md section A (Sannasiraj, Sundar & Sundaravadivelu 1998):
 // breadth B = 0.40 m, draft T = 0.10 m, water depth h = 2.35 m, radiation boundaries at
 // x = -XR, +XR.  Section coordinates: x = Gmsh x, z = Gmsh y (up, still water z = 0).
 // Make with:  gmsh -2 flume_pontoon.geo -o flume_pontoon.msh

@@ -1,5 +1,5 @@
 // ship_midsection.geo: fluid region around the midship section of the 130,000 m3 LNG
-// carrier of /work/shared/reference-data.md section B: breadth B = 41.15 m, draft
+// carrier of docs/reference-data.md section B: breadth B = 41.15 m, draft
 // T = 11.0 m, bilge radius r = 2.5 m (about: the seed does not give it), water depth
 // h = 14 m (3 m under the keel), radiation boundaries at x = -60 m, +60 m.  The bilges are
 // circle arcs; Gmsh places the second-order (mid-side) nodes on the arcs.

@@ -3,9 +3,9 @@
  * the mesh must be self-consistent (node indices in range).
  *
  * Built by meson only with clang and -Dfuzz=true (when that option exists); by hand:
- *   cd /work/main
+ *   cd CHECKOUT   # the repository's top folder
  *   clang -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -D_POSIX_C_SOURCE=200809L \
- *     -D_DEFAULT_SOURCE -Isrc/core -Isrc/fem -Isrc/meshio tests/meshio/fuzz_gmsh.c \
+ *     -D_DEFAULT_SOURCE -Iinclude/leeward -Isrc/core -Isrc/fem -Isrc/meshio tests/meshio/fuzz_gmsh.c \
  *     src/meshio/mesh_gmsh.c src/fem/mesh.c src/fem/q8.c src/fem/geom.c src/fem/quadrature.c \
  *     src/core/lw_error.c src/core/lw_alloc.c -lm -o fuzz_gmsh
  *   cp -r tests/meshio/bad corpus
