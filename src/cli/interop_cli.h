@@ -6,7 +6,7 @@
 
 #include "analysis.h"
 #include "commands.h"
-#include "motion_cli.h"
+#include "motion_run.h"
 
 /* Refuse, before computing, an export this build or this case cannot give: NetCDF without
  * the library (LW_ENOTSUP), a WAMIT prefix that is no plain file name, WAMIT files without

@@ -2,11 +2,12 @@
  * a 3D body's (docs/interop.md), the Froude-Krylov force on the wetted contour, the check of
  * a WAMIT file prefix. */
 #include "interop.h"
+#include "version.h"
 
 #include <math.h>
 #include <string.h>
 
-const char *lw_interop_version(void) { return LW_PROJECT_VERSION; }
+const char *lw_interop_version(void) { return LW_VERSION; }
 
 const char *const lw_interop_dof_label[3] = {"Surge", "Heave", "Pitch"};
 const int lw_interop_wamit_mode[3] = {1, 3, 5};

@@ -21,7 +21,7 @@
  * NOT included: the force of the second-order difference-frequency potential (the free-surface
  * forcing by the first-order products, the bound set-down long wave; Molin 1979).  It vanishes
  * on the diagonal (the mean drift is complete without it) and grows with mu = omega_j -
- * omega_i; the run says so on the screen (drift_cli.c) and README.md states it.
+ * omega_i; the run says so on the screen (src/cli/motion_commands.c) and README.md states it.
  *
  * Force spectrum of the slow-drift force (Pinkster 1980; Newman 1974 for its approximation):
  *     S_F(mu) = 8 \int S(omega) S(omega + mu) |T(omega, omega + mu)|^2 d omega,

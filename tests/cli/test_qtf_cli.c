@@ -17,9 +17,9 @@
 
 #include "case_yaml.h"
 #include "csv.h"
-#include "drift_cli.h"
+#include "drift_run.h"
 #include "harness.h"
-#include "motion_cli.h"
+#include "motion_run.h"
 
 static const char case_fmt[] =
     "water: {depth: 2.35, density: 1000.0, gravity: 9.81}\n"

@@ -13,7 +13,7 @@
 #ifndef LW_HYDRO_FEM_H
 #define LW_HYDRO_FEM_H
 
-#include "lw_error.h" /* before hydro_types.h, which uses lw_error */
+#include "lw_error.h"
 #include "hydro_types.h"
 #include "mesh.h"
 #include "progress.h"
@@ -39,7 +39,11 @@ enum lw_fem_solver {
      * symmetric system on the free-surface, radiation-boundary and body nodes (LAPACK) */
     LW_FEM_SOLVER_CONDENSED = 0,
     /* the full sparse system: UMFPACK numeric factorisation per frequency (splu.h) */
-    LW_FEM_SOLVER_SPARSE = 1
+    LW_FEM_SOLVER_SPARSE = 1,
+    /* a case's choice (fem.solver: auto, the default): the pipeline picks one of the two by
+     * the number of frequencies it will solve (analysis.h, LW_ANALYSIS_SPARSE_BELOW); a plan
+     * refuses it */
+    LW_FEM_SOLVER_AUTO = 2
 };
 
 typedef struct lw_hydro_plan lw_hydro_plan;
