@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <time.h>
 
+#include "dense.h"
 #include "dispersion.h"
 #include "eigen.h"
 #include "hydro_fem.h"
@@ -33,7 +34,9 @@ int main(int argc, char **argv)
     int repeats = argc > 2 ? atoi(argv[2]) : 5;
     if (repeats < 1)
         repeats = 1;
-    lw_fem_options opt = {.radiation = LW_RADIATION_DTN, .n_evanescent = 0, .threads = 0,
+    lw_dense_single_threaded_blas(); /* as the CLI: the sweep's threads are the parallelism */
+    const int threads = lw_runner_cores();
+    lw_fem_options opt = {.radiation = LW_RADIATION_DTN, .n_evanescent = 0, .threads = threads,
                           .solver = argc > 3 ? atoi(argv[3]) : LW_FEM_SOLVER_CONDENSED};
     lw_water water = {h, 1000.0, 9.81};
     double omega[N_FREQ];
@@ -47,8 +50,10 @@ int main(int argc, char **argv)
 
     double best_total = INFINITY, best_setup = 0, best_sweep = 0;
     lw_fem_plan_info best_info = {0};
+    lw_fem_timing best_timing = {0};
     lw_mesh *mesh = NULL;
     lw_hydro_plan *plan = NULL;
+    lw_hydro_ws *ws[LW_RUNNER_MAX_THREADS] = {0};
     for (int rep = 0; rep < repeats; ++rep) {
         double t0 = now_s();
         double k_max = lw_wavenumber(omega[N_FREQ - 1], h, water.gravity);
@@ -60,8 +65,16 @@ int main(int argc, char **argv)
             fprintf(stderr, "bench-hydro: %s\n", err.message);
             return 1;
         }
+        /* the workspaces belong to the set-up (made once per plan, as the CLI's analysis) */
+        for (int t = 0; t < threads; ++t)
+            if (lw_hydro_ws_create(plan, &ws[t], &err) < 0) {
+                fprintf(stderr, "bench-hydro: %s\n", err.message);
+                return 1;
+            }
         double t1 = now_s();
-        if (lw_hydro_sweep(plan, omega, N_FREQ, out, NULL, NULL, &err) < 0) {
+        lw_fem_timing timing = {0};
+        lw_hydro_sweep_options so = {.threads = threads, .ws = ws, .timing = &timing};
+        if (lw_hydro_sweep(plan, omega, N_FREQ, out, &so, &err) < 0) {
             fprintf(stderr, "bench-hydro: %s\n", err.message);
             return 1;
         }
@@ -71,7 +84,10 @@ int main(int argc, char **argv)
             best_setup = t1 - t0;
             best_sweep = t2 - t1;
             lw_hydro_plan_info_get(plan, &best_info);
+            best_timing = timing;
         }
+        for (int t = 0; t < threads; ++t)
+            lw_hydro_ws_free(&ws[t]);
         if (rep + 1 < repeats) {
             lw_hydro_plan_free(&plan);
             lw_mesh_free(&mesh);
@@ -86,7 +102,7 @@ int main(int argc, char **argv)
     printf("  mesh: %d elements, unknowns %ld, nnz %ld, radiation x = %.3f .. %.3f m, "
            "DtN evanescent modes %d, threads %d\n",
            mesh->n_elems, in->unknowns, in->nnz, in->x_left, in->x_right, in->n_evanescent,
-           in->threads);
+           threads);
     if (in->solver == LW_FEM_SOLVER_CONDENSED)
         printf("  solver: condensed, kept system of order %d (free-surface and radiation-boundary "
                "nodes); dense zsytrf %.3g Mflop per frequency\n", in->kept, 1e-6 * flops / N_FREQ);
@@ -95,11 +111,11 @@ int main(int argc, char **argv)
                1e-6 * flops / N_FREQ);
     printf("  wall: total %.1f ms = setup %.1f ms (meshing, assembly, symbolic) + sweep %.1f ms\n",
            1e3 * best_total, 1e3 * best_setup, 1e3 * best_sweep);
-    double busy = in->timing.system + in->timing.factor + in->timing.solve + in->timing.post;
+    double busy = best_timing.system + best_timing.factor + best_timing.solve + best_timing.post;
     printf("  thread time (summed over threads): system values %.1f ms, numeric factorisation %.1f ms, "
            "solves %.1f ms, post-processing %.1f ms (%.3f ms per frequency)\n",
-           1e3 * in->timing.system, 1e3 * in->timing.factor, 1e3 * in->timing.solve,
-           1e3 * in->timing.post, 1e3 * busy / N_FREQ);
+           1e3 * best_timing.system, 1e3 * best_timing.factor, 1e3 * best_timing.solve,
+           1e3 * best_timing.post, 1e3 * busy / N_FREQ);
     printf("  %s: %.1f ms %s 500 ms\n", best_total < 0.5 ? "PASS" : "FAIL", 1e3 * best_total,
            best_total < 0.5 ? "<" : ">=");
 

@@ -20,6 +20,7 @@
 #include <unistd.h>
 
 #include "bench_backends.h"
+#include "dense.h"
 #include "dispersion.h"
 #include "eigen.h"
 #include "hydro_fem.h"
@@ -178,9 +179,12 @@ static void run_condensed(const char *system, const lw_mesh *mesh, const lw_wate
     lw_fem_options opt = {.radiation = LW_RADIATION_DTN, .threads = 1,
                           .solver = LW_FEM_SOLVER_CONDENSED};
     lw_hydro_plan *plan = NULL;
+    lw_hydro_ws *ws = NULL;
     double heap0 = heap_in_use(), t0 = now_s();
-    if (lw_hydro_plan_create(&plan, mesh, water, bc->x_c, bc->z_c, &opt, &err) < 0) {
+    if (lw_hydro_plan_create(&plan, mesh, water, bc->x_c, bc->z_c, &opt, &err) < 0 ||
+        lw_hydro_ws_create(plan, &ws, &err) < 0) {
         note_skip(system, "condensed", err.message);
+        lw_hydro_plan_free(&plan);
         return;
     }
     double setup = now_s() - t0, held = (heap_in_use() - heap0) / 1e6;
@@ -190,15 +194,17 @@ static void run_condensed(const char *system, const lw_mesh *mesh, const lw_wate
         double tf[MAX_REPEATS], ts[MAX_REPEATS];
         lw_hydro_point out;
         for (int r = 0; r < repeats; ++r) {
-            lw_hydro_plan_reset_timing(plan);
-            if (lw_hydro_plan_execute(plan, bc->omega[f], &out, &err) < 0) {
+            lw_hydro_ws_reset_timing(ws);
+            if (lw_hydro_execute(plan, ws, bc->omega[f], &out, &err) < 0) {
                 note_skip(system, "condensed", err.message);
+                lw_hydro_ws_free(&ws);
                 lw_hydro_plan_free(&plan);
                 return;
             }
-            lw_hydro_plan_info_get(plan, &info);
-            tf[r] = info.timing.factor;
-            ts[r] = info.timing.solve;
+            lw_fem_timing tm;
+            lw_hydro_ws_timing(ws, &tm);
+            tf[r] = tm.factor;
+            ts[r] = tm.solve;
         }
         row *rw = new_row(system, "condensed", mesh->n_nodes, nnz, bc->omega[f]);
         if (!rw)
@@ -215,6 +221,7 @@ static void run_condensed(const char *system, const lw_mesh *mesh, const lw_wate
         rw->mu_err = mu22_error(&out, &ref[f], have_ref);
         rw->maxrss = maxrss_mb();
     }
+    lw_hydro_ws_free(&ws);
     lw_hydro_plan_free(&plan);
 }
 
@@ -240,7 +247,8 @@ static void run_sweep_speedup(const char *system, const lw_mesh *mesh, const lw_
             return;
         }
         double t0 = now_s();
-        int st = lw_hydro_sweep(plan, omega, SWEEP_FREQS, out, NULL, NULL, &err);
+        lw_hydro_sweep_options so = {.threads = t};
+        int st = lw_hydro_sweep(plan, omega, SWEEP_FREQS, out, &so, &err);
         wall[t - 1] = now_s() - t0;
         lw_hydro_plan_free(&plan);
         if (st < 0) {
@@ -691,6 +699,7 @@ static void usage(FILE *to)
 
 int main(int argc, char **argv)
 {
+    lw_dense_single_threaded_blas(); /* as the CLI (the plan no longer sets it) */
     bench_backends_init(&argc, &argv);
     run_opts ro = {.quick = 0, .repeats = 3, .max_unknowns = 2000000, .solvers = NULL, .mm_dir = NULL};
     const char *out_dir = "bench-solvers-out";

@@ -24,7 +24,7 @@ typedef struct memo_entry {
     long field;
 } memo_entry;
 
-#define MAX_FIELD_THREADS 64
+#define MAX_FIELD_THREADS LW_RUNNER_MAX_THREADS
 
 struct lw_analysis {
     int method;
@@ -43,6 +43,10 @@ struct lw_analysis {
     int sweep_fields; /* lw_analysis_sweep keeps the body fields */
     lw_mesh *mesh;
     lw_hydro_plan *plan;
+    /* the FEM sweeps' threads (fem.threads, 0 = all cores) and their workspaces, made with
+     * the plan: ws[0] also serves the single evaluations */
+    int threads;
+    lw_hydro_ws *ws[MAX_FIELD_THREADS];
     lw_eigen_ctx eigen;
     lw_eigen_workspace_ctx eigen_ws; /* one workspace for every evaluation of the run */
     lw_section_props section;
@@ -229,10 +233,13 @@ int lw_analysis_create(lw_analysis **out, const lw_case *c, double max_hz, long 
     if (st == LW_OK)
         a->valid_max_omega = mesh_resolved_omega(a->mesh, &c->water);
     if (st == LW_OK) {
+        a->threads = c->fem.threads > 0 ? c->fem.threads : lw_runner_cores();
+        if (a->threads > MAX_FIELD_THREADS)
+            a->threads = MAX_FIELD_THREADS;
         lw_fem_options opt = {
             .radiation = c->fem.radiation == 1 ? LW_RADIATION_DAMPER : LW_RADIATION_DTN,
             .n_evanescent = c->fem.evanescent_modes,
-            .threads = c->fem.threads,
+            .threads = a->threads,
             .solver = LW_FEM_SOLVER_CONDENSED,
             .setup_progress = lw_progress_tty,
             .setup_progress_user = (void *)"FEM set-up: condensing the interior",
@@ -245,6 +252,8 @@ int lw_analysis_create(lw_analysis **out, const lw_case *c, double max_hz, long 
         a->sparse = opt.solver == LW_FEM_SOLVER_SPARSE;
         st = lw_hydro_plan_create(&a->plan, a->mesh, &c->water, c->rotation_x, c->rotation_z,
                                   &opt, err);
+        for (int t = 0; st == LW_OK && t < a->threads; ++t)
+            st = lw_hydro_ws_create(a->plan, &a->ws[t], err);
     }
     if (st < 0) {
         lw_analysis_free(&a);
@@ -270,6 +279,8 @@ void lw_analysis_free(lw_analysis **a)
     lw_free((*a)->pool);
     for (int t = 0; t < (*a)->n_scratch; ++t)
         lw_body_field_free(&(*a)->scratch[t]);
+    for (int t = 0; t < MAX_FIELD_THREADS; ++t)
+        lw_hydro_ws_free(&(*a)->ws[t]);
     lw_hydro_plan_free(&(*a)->plan);
     lw_mesh_free(&(*a)->mesh);
     if ((*a)->eigen_ws.workspace && (*a)->eigen_ws.evaluations > 0)
@@ -402,9 +413,7 @@ static int scratch_fields(lw_analysis *a, lw_error *err)
         return LW_OK;
     if (!a->plan)
         return lw_fail(err, LW_ENOTSUP, "body field: the eigenfunction method has none");
-    int nt = lw_hydro_plan_threads(a->plan);
-    if (nt > MAX_FIELD_THREADS)
-        nt = MAX_FIELD_THREADS;
+    int nt = a->threads;
     for (int t = 0; t < nt; ++t) {
         int st = lw_body_field_create(a->plan, &a->scratch[t], err);
         if (st < 0) {
@@ -423,7 +432,7 @@ static int solve_one(lw_analysis *a, double omega, lw_hydro_point *out, lw_error
     a->solved++;
     if (a->method == LW_METHOD_EIGENFUNCTION)
         return lw_eigen_workspace_eval(&a->eigen_ws, omega, out, err);
-    return lw_hydro_plan_execute(a->plan, omega, out, err);
+    return lw_hydro_execute(a->plan, a->ws[0], omega, out, err);
 }
 
 static int memo_eval(void *ctx, double omega, lw_hydro_point *out, lw_error *err)
@@ -504,12 +513,16 @@ int lw_analysis_eval_batch(lw_analysis *a, const double *omega, int n, lw_hydro_
             for (int i = 0; i < m; ++i)
                 at[i] = a->pool_n + (long)i * a->field_len;
             field_job job = {a, at};
-            st = lw_hydro_sweep_fields(a->plan, todo, m, hp, a->scratch, keep_field, &job, progress,
-                                       progress_user, err);
+            lw_hydro_sweep_options so = {.threads = a->threads, .progress = progress,
+                                         .progress_user = progress_user, .ws = a->ws};
+            st = lw_hydro_sweep_fields(a->plan, todo, m, hp, a->scratch, keep_field, &job, &so,
+                                       err);
             if (st == LW_OK)
                 a->pool_n += (long)m * a->field_len;
         } else {
-            st = lw_hydro_sweep(a->plan, todo, m, hp, progress, progress_user, err);
+            lw_hydro_sweep_options so = {.threads = a->threads, .progress = progress,
+                                         .progress_user = progress_user, .ws = a->ws};
+            st = lw_hydro_sweep(a->plan, todo, m, hp, &so, err);
         }
         for (int i = 0; i < m && st == LW_OK; ++i) {
             int e = memo_put(a, todo[i], &hp[i]);

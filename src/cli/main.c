@@ -11,6 +11,7 @@
 #include "case_yaml.h"
 #include "commands.h"
 #include "csv.h"
+#include "dense.h"
 #include "lw_error.h"
 #include "output_set.h"
 
@@ -448,6 +449,10 @@ int main(int argc, char **argv)
     }
 
     install_signal_handlers();
+    /* the library parallelises over frequencies and layouts (lw_runner): BLAS threads would
+     * only contend with them (UMFPACK and LAPACK call BLAS from every sweep thread).  The
+     * command line's choice for the whole process; the library never sets it. */
+    lw_dense_single_threaded_blas();
     lw_error err = {0};
     lw_case c;
     lw_case_locator *where = NULL;

@@ -14,10 +14,8 @@
 #include "hydro_fem.h"
 
 #include <math.h>
-#include <pthread.h>
 #include <string.h>
 #include <time.h>
-#include <unistd.h>
 
 #include "assemble.h"
 #include "condense.h"
@@ -27,11 +25,11 @@
 #include "splu.h"
 #include "quadrature.h"
 
-#define MAX_THREADS 64
 #define MAX_EVANESCENT 200
 #define AUTO_DTN_DECAY 6.9 /* e^{-2 k_N d} = e^{-2 * 6.9} ~ 1e-6 */
 
-typedef struct fem_workspace {
+struct lw_hydro_ws {
+    const lw_hydro_plan *plan; /* the plan it was created for */
     double complex *values; /* nnz */
     lw_splu_numeric *lu;
     double complex *rhs;    /* n */
@@ -46,7 +44,8 @@ typedef struct fem_workspace {
     int lwork;
     double t_system, t_factor, t_solve, t_post;
     long count;
-} fem_workspace;
+};
+typedef struct lw_hydro_ws fem_workspace;
 
 struct lw_hydro_plan {
     const lw_mesh *mesh;
@@ -59,8 +58,6 @@ struct lw_hydro_plan {
     lw_condensed *cond;         /* condensed solver */
     int n_body_nodes;
     int *body_nodes;
-    int n_ws;
-    fem_workspace ws[MAX_THREADS];
     double t_setup;
 };
 
@@ -87,7 +84,7 @@ static double mode0_norm2(double k, double h)
     return 2.0 * h * e / ((1.0 + e) * (1.0 + e)) + tanh(k * h) / (2.0 * k);
 }
 
-static void workspace_free(fem_workspace *w)
+static void workspace_release(fem_workspace *w)
 {
     lw_free(w->values);
     lw_splu_numeric_free(&w->lu);
@@ -108,13 +105,20 @@ static void workspace_free(fem_workspace *w)
     memset(w, 0, sizeof *w);
 }
 
+void lw_hydro_ws_free(lw_hydro_ws **ws)
+{
+    if (!ws || !*ws)
+        return;
+    workspace_release(*ws);
+    lw_free(*ws);
+    *ws = NULL;
+}
+
 void lw_hydro_plan_free(lw_hydro_plan **plan)
 {
     if (!plan || !*plan)
         return;
     lw_hydro_plan *p = *plan;
-    for (int t = 0; t < p->n_ws; ++t)
-        workspace_free(&p->ws[t]);
     lw_splu_symbolic_free(&p->symbolic);
     lw_condensed_free(&p->cond);
     lw_fem_system_free(&p->sys);
@@ -123,8 +127,10 @@ void lw_hydro_plan_free(lw_hydro_plan **plan)
     *plan = NULL;
 }
 
-static int workspace_init(lw_hydro_plan *p, fem_workspace *w, lw_error *err)
+/* solver == 0: only the DtN and modal scratch (kn, coef, zval, bt) of the export functions */
+static int workspace_init(const lw_hydro_plan *p, fem_workspace *w, int solver, lw_error *err)
 {
+    w->plan = p;
     long n = p->sys->pattern->n, nnz = p->sys->pattern->nnz;
     int N = p->n_modes;
     w->values = lw_malloc((size_t)nnz * sizeof *w->values);
@@ -137,6 +143,8 @@ static int workspace_init(lw_hydro_plan *p, fem_workspace *w, lw_error *err)
         w->bt[s] = lw_malloc((size_t)p->sys->side[s].n_nodes * (N + 1) * sizeof *w->bt[s]);
     if (!w->values || !w->rhs || !w->sol || !w->kn || !w->coef || !w->zval || !w->bt[0] || !w->bt[1])
         return lw_fail(err, LW_ENOMEM, "FEM plan workspace (n = %ld, nnz = %ld): out of memory", n, nnz);
+    if (!solver)
+        return LW_OK;
     if (!p->cond)
         return lw_splu_numeric_create(&w->lu, p->symbolic, err);
     size_t nk = (size_t)p->cond->n_kept;
@@ -151,6 +159,43 @@ static int workspace_init(lw_hydro_plan *p, fem_workspace *w, lw_error *err)
     if (!w->da || !w->da_copy || !w->dwork || !w->dload || !w->dsol || !w->ipiv || !w->dbody)
         return lw_fail(err, LW_ENOMEM, "FEM plan workspace (kept system %zu): out of memory", nk);
     return LW_OK;
+}
+
+int lw_hydro_ws_create(const lw_hydro_plan *plan, lw_hydro_ws **ws, lw_error *err)
+{
+    if (!plan || !ws)
+        return lw_fail(err, LW_EINVAL, "lw_hydro_ws_create: NULL argument");
+    *ws = NULL;
+    fem_workspace *w = lw_calloc(1, sizeof *w);
+    if (!w)
+        return lw_fail(err, LW_ENOMEM, "FEM plan workspace: out of memory");
+    int st = workspace_init(plan, w, 1, err);
+    if (st < 0) {
+        lw_hydro_ws_free(&w);
+        return st;
+    }
+    *ws = w;
+    return LW_OK;
+}
+
+void lw_hydro_ws_timing(const lw_hydro_ws *w, lw_fem_timing *t)
+{
+    memset(t, 0, sizeof *t);
+    if (!w)
+        return;
+    t->system = w->t_system;
+    t->factor = w->t_factor;
+    t->solve = w->t_solve;
+    t->post = w->t_post;
+    t->frequencies = w->count;
+}
+
+void lw_hydro_ws_reset_timing(lw_hydro_ws *w)
+{
+    if (!w)
+        return;
+    w->t_system = w->t_factor = w->t_solve = w->t_post = 0;
+    w->count = 0;
 }
 
 int lw_hydro_plan_create(lw_hydro_plan **plan, const lw_mesh *mesh, const lw_water *water,
@@ -172,9 +217,9 @@ int lw_hydro_plan_create(lw_hydro_plan **plan, const lw_mesh *mesh, const lw_wat
     if (o.n_evanescent < 0 || o.n_evanescent > MAX_EVANESCENT)
         return lw_fail(err, LW_EINVAL, "FEM evanescent modes %d (must be 0 = auto .. %d)",
                        o.n_evanescent, MAX_EVANESCENT);
-    if (o.threads < 0 || o.threads > MAX_THREADS)
-        return lw_fail(err, LW_EINVAL, "FEM threads %d (must be 0 = all cores .. %d)", o.threads,
-                       MAX_THREADS);
+    if (o.threads < 0 || o.threads > LW_RUNNER_MAX_THREADS)
+        return lw_fail(err, LW_EINVAL, "FEM threads %d (must be 0 .. %d)", o.threads,
+                       LW_RUNNER_MAX_THREADS);
     if (!(water->depth > 0) || !(water->density > 0) || !(water->gravity > 0))
         return lw_fail(err, LW_EINVAL, "water: depth %g m, density %g kg/m^3, gravity %g m/s^2 "
                        "(all must be > 0)", water->depth, water->density, water->gravity);
@@ -220,10 +265,8 @@ int lw_hydro_plan_create(lw_hydro_plan **plan, const lw_mesh *mesh, const lw_wat
         p->n_modes = 0;
         o.n_evanescent = 0;
     }
-    if (!o.threads) {
-        long nc = sysconf(_SC_NPROCESSORS_ONLN);
-        o.threads = nc < 1 ? 1 : (nc > MAX_THREADS ? MAX_THREADS : (int)nc);
-    }
+    if (!o.threads)
+        o.threads = 1; /* the library's default; the CLI passes its choice */
     p->opt = o;
     /* radiation-boundary quadrature: the fastest mode cos k_N (z+h), k_N < N pi/h, and Z_0 */
     double kappa = fmax((p->n_modes + 1) * M_PI / h, 8.0 * M_PI / h);
@@ -250,7 +293,6 @@ int lw_hydro_plan_create(lw_hydro_plan **plan, const lw_mesh *mesh, const lw_wat
                 p->body_nodes[p->n_body_nodes++] = i;
         lw_free(mark);
     }
-    lw_dense_single_threaded_blas(); /* parallelism is per frequency (UMFPACK and LAPACK use BLAS) */
     if (sparse)
         status = lw_splu_analyze(&p->symbolic, p->sys->pattern->n, p->sys->pattern->col_ptr,
                                  p->sys->pattern->row_idx, err);
@@ -259,11 +301,6 @@ int lw_hydro_plan_create(lw_hydro_plan **plan, const lw_mesh *mesh, const lw_wat
                                              o.setup_progress_user, err);
     if (status < 0)
         goto fail;
-    for (int t = 0; t < o.threads; ++t) {
-        p->n_ws = t + 1;
-        if ((status = workspace_init(p, &p->ws[t], err)) < 0)
-            goto fail;
-    }
     p->t_setup = now_s() - t0;
     *plan = p;
     return LW_OK;
@@ -443,7 +480,7 @@ static void post_process(const lw_hydro_plan *p, const fem_workspace *w, double 
     out->energy_residual = R2 + T2 - 1.0;
 }
 
-static int execute_ws(lw_hydro_plan *p, fem_workspace *w, double omega, lw_hydro_point *out,
+static int execute_ws(const lw_hydro_plan *p, fem_workspace *w, double omega, lw_hydro_point *out,
                       lw_error *err)
 {
     if (!(omega > 0) || !isfinite(omega))
@@ -546,125 +583,144 @@ static int execute_ws(lw_hydro_plan *p, fem_workspace *w, double omega, lw_hydro
     return LW_OK;
 }
 
-int lw_hydro_plan_execute(lw_hydro_plan *plan, double omega, lw_hydro_point *out, lw_error *err)
+static int check_ws(const lw_hydro_plan *plan, const lw_hydro_ws *ws, const char *what,
+                    lw_error *err)
+{
+    if (ws->plan != plan)
+        return lw_fail(err, LW_EINVAL, "%s: the workspace was created for another plan", what);
+    return LW_OK;
+}
+
+int lw_hydro_execute(const lw_hydro_plan *plan, lw_hydro_ws *ws, double omega,
+                     lw_hydro_point *out, lw_error *err)
+{
+    if (!plan || !ws || !out)
+        return lw_fail(err, LW_EINVAL, "lw_hydro_execute: NULL argument");
+    LW_TRY(check_ws(plan, ws, "lw_hydro_execute", err));
+    return execute_ws(plan, ws, omega, out, err);
+}
+
+int lw_hydro_plan_execute(const lw_hydro_plan *plan, double omega, lw_hydro_point *out,
+                          lw_error *err)
 {
     if (!plan || !out)
         return lw_fail(err, LW_EINVAL, "lw_hydro_plan_execute: NULL argument");
-    return execute_ws(plan, &plan->ws[0], omega, out, err);
+    lw_hydro_ws *ws = NULL;
+    LW_TRY(lw_hydro_ws_create(plan, &ws, err));
+    int st = execute_ws(plan, ws, omega, out, err);
+    lw_hydro_ws_free(&ws);
+    return st;
 }
 
 int lw_hydro_plan_eval(void *plan, double omega, lw_hydro_point *out, lw_error *err)
 {
-    return lw_hydro_plan_execute((lw_hydro_plan *)plan, omega, out, err);
+    return lw_hydro_plan_execute((const lw_hydro_plan *)plan, omega, out, err);
 }
 
 static void field_from_ws(const lw_hydro_plan *plan, const fem_workspace *w, double omega,
                           const lw_hydro_point *out, lw_body_field *f);
 
 typedef struct sweep_job {
-    lw_hydro_plan *plan;
+    const lw_hydro_plan *plan;
     const double *omega;
-    int n;
     lw_hydro_point *out;
-    lw_body_field *const *fields; /* one per workspace, or NULL: no body field */
+    lw_hydro_ws *const *ws;       /* one per worker */
+    lw_body_field *const *fields; /* one per worker, or NULL: no body field */
     lw_hydro_field_fn done_fn;    /* with fields: called after each frequency */
     void *done_user;
-    lw_progress_fn progress;
-    void *progress_user;
-    pthread_mutex_t lock;
-    int next, done, status, failed_index;
-    lw_error first_err;
 } sweep_job;
 
-typedef struct sweep_arg {
-    sweep_job *job;
-    int ws;
-} sweep_arg;
-
-static void *sweep_worker(void *arg_)
+/* one frequency of the sweep on worker t (lw_runner_item_fn) */
+static int sweep_item(void *user, int t, long i, lw_error *err)
 {
-    sweep_arg *arg = arg_;
-    sweep_job *job = arg->job;
-    fem_workspace *w = &job->plan->ws[arg->ws];
-    lw_error err;
-    lw_error_clear(&err);
-    for (;;) {
-        pthread_mutex_lock(&job->lock);
-        int i = job->status < 0 ? job->n : job->next++;
-        pthread_mutex_unlock(&job->lock);
-        if (i >= job->n)
-            break;
-        int status = execute_ws(job->plan, w, job->omega[i], &job->out[i], &err);
-        if (status == LW_OK && job->fields) {
-            lw_body_field *f = job->fields[arg->ws];
-            field_from_ws(job->plan, w, job->omega[i], &job->out[i], f);
-            if (job->done_fn)
-                status = job->done_fn(job->done_user, i, &job->out[i], f, &err);
-        }
-        pthread_mutex_lock(&job->lock);
-        if (status < 0 && (job->status == 0 || i < job->failed_index)) {
-            job->status = status;
-            job->failed_index = i;
-            job->first_err = err;
-        }
-        job->done++;
-        if (job->progress)
-            job->progress(job->progress_user, job->done, job->n);
-        pthread_mutex_unlock(&job->lock);
+    const sweep_job *job = user;
+    fem_workspace *w = job->ws[t];
+    int status = execute_ws(job->plan, w, job->omega[i], &job->out[i], err);
+    if (status == LW_OK && job->fields) {
+        lw_body_field *f = job->fields[t];
+        field_from_ws(job->plan, w, job->omega[i], &job->out[i], f);
+        if (job->done_fn)
+            status = job->done_fn(job->done_user, (int)i, &job->out[i], f, err);
     }
-    return NULL;
+    return status;
 }
 
-static int sweep_run(lw_hydro_plan *plan, const double *omega, int n, lw_hydro_point *out,
+int lw_hydro_sweep_workers(int n, const lw_hydro_sweep_options *opt)
+{
+    lw_runner_options ro = {.threads = opt ? opt->threads : 1};
+    return lw_runner_workers(n, &ro);
+}
+
+static int sweep_run(const lw_hydro_plan *plan, const double *omega, int n, lw_hydro_point *out,
                      lw_body_field *const *fields, lw_hydro_field_fn done, void *user,
-                     lw_progress_fn progress, void *progress_user, lw_error *err)
+                     const lw_hydro_sweep_options *opt, lw_error *err)
 {
     if (!plan || (n > 0 && (!omega || !out)) || n < 0)
         return lw_fail(err, LW_EINVAL, "lw_hydro_sweep: bad argument (n = %d)", n);
+    if (opt && (opt->threads < 0 || opt->threads > LW_RUNNER_MAX_THREADS))
+        return lw_fail(err, LW_EINVAL, "lw_hydro_sweep: threads %d (must be 0 .. %d)",
+                       opt->threads, LW_RUNNER_MAX_THREADS);
     for (int i = 0; i < n; ++i)
         if (!(omega[i] > 0) || !isfinite(omega[i]))
             return lw_fail(err, LW_EINVAL, "sweep frequency %d: omega = %g rad/s (must be > 0)", i,
                            omega[i]);
-    sweep_job job = {.plan = plan, .omega = omega, .n = n, .out = out, .fields = fields,
-                     .done_fn = done, .done_user = user, .progress = progress,
-                     .progress_user = progress_user};
-    lw_error_clear(&job.first_err);
-    pthread_mutex_init(&job.lock, NULL);
-    int n_threads = plan->n_ws < n ? plan->n_ws : n;
-    pthread_t tid[MAX_THREADS];
-    sweep_arg args[MAX_THREADS];
-    int started = 1;
-    for (int t = 0; t < n_threads; ++t) {
-        args[t].job = &job;
-        args[t].ws = t;
+    if (n == 0)
+        return LW_OK;
+    const int nw = lw_hydro_sweep_workers(n, opt);
+    /* the caller's workspaces, or the sweep's own (allocated here, outside the loop) */
+    lw_hydro_ws *own[LW_RUNNER_MAX_THREADS] = {0};
+    lw_hydro_ws *const *ws = opt && opt->ws ? opt->ws : own;
+    int status = LW_OK;
+    for (int t = 0; t < nw; ++t) {
+        if (ws == own)
+            status = lw_hydro_ws_create(plan, &own[t], err);
+        else if (!ws[t])
+            status = lw_fail(err, LW_EINVAL, "lw_hydro_sweep: workspace %d missing", t);
+        else
+            status = check_ws(plan, ws[t], "lw_hydro_sweep", err);
+        if (status < 0)
+            break;
     }
-    for (int t = 1; t < n_threads; ++t) {
-        if (pthread_create(&tid[t], NULL, sweep_worker, &args[t]) != 0)
-            break; /* fewer threads: the ones started share the work */
-        started = t + 1;
-    }
-    if (n_threads > 0)
-        sweep_worker(&args[0]);
-    for (int t = 1; t < started; ++t)
-        pthread_join(tid[t], NULL);
-    pthread_mutex_destroy(&job.lock);
-    if (job.status < 0) {
-        if (err) {
-            *err = job.first_err;
-            lw_error_prefix(err, "sweep frequency %d of %d: ", job.failed_index, n);
+    lw_fem_timing before[LW_RUNNER_MAX_THREADS];
+    for (int t = 0; status == LW_OK && t < nw; ++t)
+        lw_hydro_ws_timing(ws[t], &before[t]);
+    if (status == LW_OK) {
+        sweep_job job = {.plan = plan, .omega = omega, .out = out, .ws = ws, .fields = fields,
+                         .done_fn = done, .done_user = user};
+        lw_runner_options ro = {.threads = nw};
+        if (opt) {
+            ro.progress = opt->progress;
+            ro.progress_user = opt->progress_user;
+            ro.spawn = opt->spawn;
+            ro.spawn_user = opt->spawn_user;
         }
-        return job.status;
+        long failed = -1;
+        status = lw_runner_for(n, sweep_item, &job, &ro, &failed, err);
+        if (status < 0 && failed >= 0)
+            lw_error_prefix(err, "sweep frequency %ld of %d: ", failed, n);
+        if (opt && opt->timing)
+            for (int t = 0; t < nw; ++t) {
+                lw_fem_timing now;
+                lw_hydro_ws_timing(ws[t], &now);
+                opt->timing->system += now.system - before[t].system;
+                opt->timing->factor += now.factor - before[t].factor;
+                opt->timing->solve += now.solve - before[t].solve;
+                opt->timing->post += now.post - before[t].post;
+                opt->timing->frequencies += now.frequencies - before[t].frequencies;
+            }
     }
-    return LW_OK;
+    for (int t = 0; t < nw; ++t)
+        lw_hydro_ws_free(&own[t]);
+    return status;
 }
 
-int lw_hydro_sweep(lw_hydro_plan *plan, const double *omega, int n, lw_hydro_point *out,
-                   lw_progress_fn progress, void *progress_user, lw_error *err)
+int lw_hydro_sweep(const lw_hydro_plan *plan, const double *omega, int n, lw_hydro_point *out,
+                   const lw_hydro_sweep_options *opt, lw_error *err)
 {
-    return sweep_run(plan, omega, n, out, NULL, NULL, NULL, progress, progress_user, err);
+    return sweep_run(plan, omega, n, out, NULL, NULL, NULL, opt, err);
 }
 
-int lw_hydro_plan_threads(const lw_hydro_plan *plan) { return plan ? plan->n_ws : 0; }
+int lw_hydro_plan_threads(const lw_hydro_plan *plan) { return plan ? plan->opt.threads : 0; }
 
 void lw_hydro_plan_info_get(const lw_hydro_plan *p, lw_fem_plan_info *info)
 {
@@ -672,29 +728,13 @@ void lw_hydro_plan_info_get(const lw_hydro_plan *p, lw_fem_plan_info *info)
     info->unknowns = p->sys->pattern->n;
     info->nnz = p->sys->pattern->nnz;
     info->n_evanescent = p->n_modes;
-    info->threads = p->n_ws;
+    info->threads = p->opt.threads;
     info->radiation = p->opt.radiation;
     info->solver = p->opt.solver;
     info->kept = p->cond ? p->cond->n_kept : 0;
     info->x_left = p->mesh->x_left;
     info->x_right = p->mesh->x_right;
     info->timing.setup = p->t_setup;
-    for (int t = 0; t < p->n_ws; ++t) {
-        info->timing.system += p->ws[t].t_system;
-        info->timing.factor += p->ws[t].t_factor;
-        info->timing.solve += p->ws[t].t_solve;
-        info->timing.post += p->ws[t].t_post;
-        info->timing.frequencies += p->ws[t].count;
-    }
-}
-
-void lw_hydro_plan_reset_timing(lw_hydro_plan *p)
-{
-    for (int t = 0; t < p->n_ws; ++t) {
-        fem_workspace *w = &p->ws[t];
-        w->t_system = w->t_factor = w->t_solve = w->t_post = 0;
-        w->count = 0;
-    }
 }
 
 /* The exported full system (bench/, tests): a condensed DtN plan has no DtN blocks in
@@ -726,7 +766,7 @@ int lw_hydro_plan_pattern(const lw_hydro_plan *plan, long *n, long *nnz, const l
     return LW_OK;
 }
 
-int lw_hydro_plan_system(lw_hydro_plan *plan, double omega, double complex *values,
+int lw_hydro_plan_system(const lw_hydro_plan *plan, double omega, double complex *values,
                          double complex *rhs, lw_error *err)
 {
     LW_TRY(check_exportable(plan, "lw_hydro_plan_system", err));
@@ -736,24 +776,31 @@ int lw_hydro_plan_system(lw_hydro_plan *plan, double omega, double complex *valu
         return lw_fail(err, LW_EINVAL, "lw_hydro_plan_system: NULL output buffer");
     const long n = plan->sys->pattern->n;
     double complex incident[3];
-    frequency_terms(plan, &plan->ws[0], NULL, omega, values, rhs + 3 * n, incident);
-    for (int j = 0; j < 3; ++j)
-        for (long r = 0; r < n; ++r)
-            rhs[(size_t)j * n + r] = plan->sys->body_load[(size_t)j * n + r];
-    return LW_OK;
+    fem_workspace w = {0};
+    int st = workspace_init(plan, &w, 0, err); /* the DtN scratch only */
+    if (st == LW_OK) {
+        frequency_terms(plan, &w, NULL, omega, values, rhs + 3 * n, incident);
+        for (int j = 0; j < 3; ++j)
+            for (long r = 0; r < n; ++r)
+                rhs[(size_t)j * n + r] = plan->sys->body_load[(size_t)j * n + r];
+    }
+    workspace_release(&w);
+    return st;
 }
 
-int lw_hydro_plan_postprocess(lw_hydro_plan *plan, double omega, const double complex *solutions,
-                              lw_hydro_point *out, lw_error *err)
+int lw_hydro_plan_postprocess(const lw_hydro_plan *plan, double omega,
+                              const double complex *solutions, lw_hydro_point *out, lw_error *err)
 {
     if (!plan || !solutions || !out)
         return lw_fail(err, LW_EINVAL, "lw_hydro_plan_postprocess: NULL argument");
     if (!(omega > 0) || !isfinite(omega))
         return lw_fail(err, LW_EINVAL, "frequency omega = %g rad/s (must be > 0)", omega);
-    fem_workspace *w = &plan->ws[0];
+    fem_workspace w = {0};
+    LW_TRY(workspace_init(plan, &w, 0, err)); /* the DtN and modal scratch only */
     double complex incident[3];
-    frequency_terms(plan, w, NULL, omega, NULL, w->rhs, incident); /* w->bt, incident */
-    post_process(plan, w, omega, solutions, incident, out);
+    frequency_terms(plan, &w, NULL, omega, NULL, w.rhs, incident); /* w.bt, incident */
+    post_process(plan, &w, omega, solutions, incident, out);
+    workspace_release(&w);
     return LW_OK;
 }
 
@@ -1270,25 +1317,39 @@ static void field_from_ws(const lw_hydro_plan *plan, const fem_workspace *w, dou
     }
 }
 
-int lw_hydro_plan_execute_field(lw_hydro_plan *plan, double omega, lw_hydro_point *out,
+int lw_hydro_execute_field(const lw_hydro_plan *plan, lw_hydro_ws *ws, double omega,
+                           lw_hydro_point *out, lw_body_field *f, lw_error *err)
+{
+    if (!plan || !ws || !out || !f || !f->priv)
+        return lw_fail(err, LW_EINVAL, "lw_hydro_execute_field: NULL argument");
+    LW_TRY(check_ws(plan, ws, "lw_hydro_execute_field", err));
+    LW_TRY(execute_ws(plan, ws, omega, out, err));
+    field_from_ws(plan, ws, omega, out, f);
+    return LW_OK;
+}
+
+int lw_hydro_plan_execute_field(const lw_hydro_plan *plan, double omega, lw_hydro_point *out,
                                 lw_body_field *f, lw_error *err)
 {
     if (!plan || !out || !f || !f->priv)
         return lw_fail(err, LW_EINVAL, "lw_hydro_plan_execute_field: NULL argument");
-    fem_workspace *w = &plan->ws[0];
-    LW_TRY(execute_ws(plan, w, omega, out, err));
-    field_from_ws(plan, w, omega, out, f);
-    return LW_OK;
+    lw_hydro_ws *ws = NULL;
+    LW_TRY(lw_hydro_ws_create(plan, &ws, err));
+    int st = lw_hydro_execute_field(plan, ws, omega, out, f, err);
+    lw_hydro_ws_free(&ws);
+    return st;
 }
 
-int lw_hydro_sweep_fields(lw_hydro_plan *plan, const double *omega, int n, lw_hydro_point *out,
-                          lw_body_field *const *fields, lw_hydro_field_fn done, void *user,
-                          lw_progress_fn progress, void *progress_user, lw_error *err)
+int lw_hydro_sweep_fields(const lw_hydro_plan *plan, const double *omega, int n,
+                          lw_hydro_point *out, lw_body_field *const *fields,
+                          lw_hydro_field_fn done, void *user, const lw_hydro_sweep_options *opt,
+                          lw_error *err)
 {
     if (!plan || !fields)
         return lw_fail(err, LW_EINVAL, "lw_hydro_sweep_fields: NULL argument");
-    for (int t = 0; t < plan->n_ws; ++t)
+    int nw = n > 0 ? lw_hydro_sweep_workers(n, opt) : 0;
+    for (int t = 0; t < nw; ++t)
         if (!fields[t] || !fields[t]->priv)
             return lw_fail(err, LW_EINVAL, "lw_hydro_sweep_fields: field %d missing", t);
-    return sweep_run(plan, omega, n, out, fields, done, user, progress, progress_user, err);
+    return sweep_run(plan, omega, n, out, fields, done, user, opt, err);
 }

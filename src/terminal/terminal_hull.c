@@ -339,11 +339,16 @@ int lw_terminal_hull_create(lw_terminal_hull **hull, const lw_terminal_params *p
                                      .refinement = p->mesh_refinement};
         lw_mesh *mesh = NULL;
         lw_hydro_plan *plan = NULL;
+        /* the terminal's threads (0: every core, as the plan's default used to be) for the
+         * condensation and the sweep; the default radiation condition and solver */
+        const int nt = p->threads > 0 ? p->threads : lw_runner_cores();
+        const lw_fem_options fo = {.threads = nt};
+        const lw_hydro_sweep_options so = {.threads = nt};
         status = lw_station_mesh(&mesh, &mp, err);
         if (status >= 0)
-            status = lw_hydro_plan_create(&plan, mesh, &p->water, 0.0, 0.0, NULL, err);
+            status = lw_hydro_plan_create(&plan, mesh, &p->water, 0.0, 0.0, &fo, err);
         if (status >= 0)
-            status = lw_hydro_sweep(plan, h->omega, nf, h->hydro + (size_t)s * nf, NULL, NULL, err);
+            status = lw_hydro_sweep(plan, h->omega, nf, h->hydro + (size_t)s * nf, &so, err);
         lw_hydro_plan_free(&plan);
         lw_mesh_free(&mesh);
         if (status < 0) {

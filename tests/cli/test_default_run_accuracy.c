@@ -13,6 +13,7 @@
 
 #include "analysis.h"
 #include "case.h"
+#include "dense.h"
 #include "harness.h"
 #include "lw_alloc.h"
 #include "motion_cli.h"
@@ -40,6 +41,7 @@ static double response_density(lw_motion_run *r, const lw_spectrum *sp, int q, d
 
 int main(void)
 {
+    lw_dense_single_threaded_blas(); /* the host's choice (the CLI's main makes it): threaded sweeps */
     lw_error err = {0};
     lw_case c;
     memset(&c, 0, sizeof c);

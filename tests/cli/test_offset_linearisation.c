@@ -23,6 +23,7 @@
 #include "case_yaml.h"
 #include "commands.h"
 #include "drift_cli.h"
+#include "dense.h"
 #include "harness.h"
 #include "lw_alloc.h"
 #include "mooring.h"
@@ -381,6 +382,7 @@ static void rest_key(void)
 
 int main(void)
 {
+    lw_dense_single_threaded_blas(); /* the host's choice (the CLI's main makes it): threaded sweeps */
     char dir[1024];
     if (cli_mkdtemp(dir, sizeof dir, "offsetlin") != 0) {
         perror("mkdtemp");

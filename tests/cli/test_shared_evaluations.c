@@ -14,6 +14,7 @@
 
 #include "analysis.h"
 #include "case.h"
+#include "dense.h"
 #include "harness.h"
 #include "hydro_fem.h"
 #include "lw_alloc.h"
@@ -52,6 +53,7 @@ static int count_field(void *user, int i, const lw_hydro_point *out, const lw_bo
 
 int main(void)
 {
+    lw_dense_single_threaded_blas(); /* the host's choice (the CLI's main makes it): threaded sweeps */
     lw_error err = {0};
     lw_case c;
     memset(&c, 0, sizeof c);
@@ -138,7 +140,7 @@ int main(void)
         lw_hydro_point out[NF];
         if (ok)
             ok = lw_hydro_sweep_fields(ref_plan, omega, NF, out, fields, count_field, &s, NULL,
-                                       NULL, &err) == LW_OK;
+                                       &err) == LW_OK;
         for (int i = 0; ok && i < NF; ++i)
             ok = s.count[i] == 1 && same_point(&out[i], &got[i]);
         CHECK("sweep with fields: every frequency once, the same values", ok);

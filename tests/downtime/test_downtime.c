@@ -14,6 +14,7 @@
 #include "climate.h"
 #include "criteria.h"
 #include "downtime.h"
+#include "dense.h"
 #include "harness.h"
 #include "input_file.h"
 #include "lw_alloc.h"
@@ -422,6 +423,7 @@ static void test_one_row_equals_terminal(void)
 
 int main(void)
 {
+    lw_dense_single_threaded_blas(); /* the host's choice (the CLI's main makes it): threaded sweeps */
     test_rayleigh();
     test_pchip();
     test_line_gradients();

@@ -16,3 +16,6 @@ test('mesh_size', executable('test_mesh_size', 'test_mesh_size.c',
 test('twin_hull', executable('test_twin_hull', 'test_twin_hull.c',
   include_directories : test_inc, dependencies : [lw_fem_dep, lw_motion_dep, lw_meshio_dep]),
   suite : 'fem', timeout : 120)
+# the read-only plan: two workspaces at once on one plan, the sweep's options, the runner
+test('hydro_ws', executable('test_hydro_ws', 'test_hydro_ws.c',
+  include_directories : test_inc, dependencies : [lw_fem_dep]), suite : 'fem', timeout : 120)

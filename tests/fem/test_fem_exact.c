@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "dense.h"
 #include "fem_test_util.h"
 #include "harness.h"
 
@@ -218,7 +219,8 @@ static void test_solver_paths(void)
         lw_hydro_point one[NW], many[NW];
         for (int i = 0; i < NW; ++i)
             om[i] = omega_of_kh(&c, 0.1 + 0.35 * i);
-        CHECK("sweep", lw_hydro_sweep(threaded, om, NW, many, NULL, NULL, &err) == 0);
+        lw_hydro_sweep_options two = {.threads = 2};
+        CHECK("sweep", lw_hydro_sweep(threaded, om, NW, many, &two, &err) == 0);
         for (int i = 0; i < NW; ++i) {
             lw_hydro_point sp;
             CHECK("execute", lw_hydro_plan_execute(c.plan, om[i], &one[i], &err) == 0);
@@ -256,10 +258,11 @@ static void test_errors(void)
     double om[3] = {1.0, -2.0, 3.0};
     lw_hydro_point out[3];
     CHECK("sweep with a negative omega refused",
-          lw_hydro_sweep(c.plan, om, 3, out, NULL, NULL, &err) == LW_EINVAL &&
+          lw_hydro_sweep(c.plan, om, 3, out, NULL, &err) == LW_EINVAL &&
               strstr(err.message, "frequency 1"));
     om[1] = 2.0;
-    CHECK("sweep with progress", lw_hydro_sweep(c.plan, om, 3, out, count_progress, NULL, &err) == 0);
+    lw_hydro_sweep_options counted = {.progress = count_progress};
+    CHECK("sweep with progress", lw_hydro_sweep(c.plan, om, 3, out, &counted, &err) == 0);
     CHECK("progress called per frequency", progress_calls == 3 && progress_last == 3);
     lw_water wrong = c.water;
     wrong.depth = 2.0;
@@ -279,6 +282,7 @@ static void test_errors(void)
 
 int main(void)
 {
+    lw_dense_single_threaded_blas(); /* the host's choice: threaded sweeps below */
     test_relations();
     test_limits();
     test_ursell();

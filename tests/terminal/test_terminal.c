@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "dispersion.h"
+#include "dense.h"
 #include "harness.h"
 #include "hydro_fem.h"
 #include "lw_alloc.h"
@@ -308,6 +309,7 @@ static void test_validation(void)
 
 int main(void)
 {
+    lw_dense_single_threaded_blas(); /* the host's choice (the CLI's main makes it): threaded sweeps */
     test_station_mesh();
     test_barge();
     test_open_and_fig2();
