@@ -52,6 +52,7 @@
 #include "dispersion.h"
 #include "linearisation.h"
 #include "lw_alloc.h"
+#include "lw_runner.h"
 #include "roll_damping.h"
 #include "terminal.h"
 
@@ -1169,11 +1170,8 @@ typedef struct study_job {
     const lw_terminal_hull *hull;
     lw_terminal_result *r;
     double (*K)[3];
-    pthread_mutex_t lock;
-    int next, status;
+    pthread_mutex_t lock; /* guards the result rows */
     int chunks, n_items; /* work items: chunks per (length, direction) group x groups */
-    lw_error err;
-    double *spec_row; /* per-thread scratch is allocated by each worker */
 } study_job;
 
 static void row_layout(const lw_terminal_params *p, int idx, double *len, double *crest,
@@ -1238,27 +1236,12 @@ static int study_item(study_job *job, int item, double *spec, lw_error *err)
     return st;
 }
 
-static void *study_worker(void *arg)
+/* one work item on a runner worker (lw_runner_item_fn): its own wave field and scratch */
+static int study_runner_item(void *user, int thread, long item, lw_error *err)
 {
-    study_job *job = arg;
+    (void)thread;
     double spec[3 * LW_TERMINAL_N_SPECTRUM];
-    for (;;) {
-        pthread_mutex_lock(&job->lock);
-        int item = job->status < 0 ? job->n_items : job->next++;
-        pthread_mutex_unlock(&job->lock);
-        if (item >= job->n_items)
-            break;
-        lw_error err;
-        lw_error_clear(&err);
-        int st = study_item(job, item, spec, &err);
-        pthread_mutex_lock(&job->lock);
-        if (st < 0 && job->status >= 0) {
-            job->status = st;
-            job->err = err;
-        }
-        pthread_mutex_unlock(&job->lock);
-    }
-    return NULL;
+    return study_item(user, (int)item, spec, err);
 }
 
 static double now_s(void)
@@ -1383,8 +1366,7 @@ int lw_terminal_run(const lw_terminal_params *p, lw_terminal_result **result, lw
         goto fail;
     }
     double t1 = now_s();
-    study_job job = {.p = p, .hull = hull, .r = r, .K = r->stiffness, .next = 0, .status = 0};
-    lw_error_clear(&job.err);
+    study_job job = {.p = p, .hull = hull, .r = r, .K = r->stiffness};
     pthread_mutex_init(&job.lock, NULL);
     int nt = p->threads > 0 ? p->threads : 2;
     if (nt > r->n_rows)
@@ -1394,22 +1376,12 @@ int lw_terminal_run(const lw_terminal_params *p, lw_terminal_result **result, lw
     int n_groups = p->n_lengths * p->n_directions, per_group = p->n_crests * p->n_shores;
     job.chunks = (n_groups % nt == 0 || n_groups >= 4 * nt) ? 1 : (nt < per_group ? nt : per_group);
     job.n_items = n_groups * job.chunks;
-    pthread_t th[64];
-    int started = 0;
-    for (int t = 1; t < nt; ++t)
-        if (pthread_create(&th[started], NULL, study_worker, &job) == 0)
-            ++started;
-    study_worker(&job);
-    for (int t = 0; t < started; ++t)
-        pthread_join(th[t], NULL);
+    lw_runner_options ro = {.threads = nt};
+    status = lw_runner_for(job.n_items, study_runner_item, &job, &ro, NULL, err);
     pthread_mutex_destroy(&job.lock);
     r->time_study = now_s() - t1;
-    if (job.status < 0) {
-        if (err)
-            *err = job.err;
-        status = job.status;
+    if (status < 0)
         goto fail;
-    }
     lw_free(F);
     lw_terminal_hull_free(&hull);
     *result = r;
