@@ -9,6 +9,7 @@
 #include <time.h>
 
 #include "lw_alloc.h"
+#include "lw_runner.h"
 #include "spectrum.h"
 
 const char *const lw_dt_criterion_names[LW_DT_MAX_CRITERIA] = {
@@ -272,30 +273,20 @@ typedef struct run_job {
     double K[3][3];
     lw_downtime_result *r;
     surface_node *nodes; /* [((layout * n_dir + dir) * n_hs_nodes + hs) * n_nodes + tp] */
-    pthread_mutex_t lock;
-    int next, total, status;
-    lw_error err;
+    lw_terminal_params *params; /* one per runner worker (its own copy to set the sea in) */
+    pthread_mutex_t lock;       /* guards the run count */
+    int total;
 } run_job;
 
-static void *run_worker(void *arg)
+/* one terminal run of the surface (lw_runner_item_fn) on worker t */
+static int run_item(void *user, int t, long item, lw_error *err)
 {
-    run_job *job = arg;
-    lw_terminal_params *p = lw_malloc(sizeof *p);
-    if (!p) {
-        pthread_mutex_lock(&job->lock);
-        if (job->status >= 0)
-            job->status = lw_fail(&job->err, LW_ENOMEM, "downtime: out of memory");
-        pthread_mutex_unlock(&job->lock);
-        return NULL;
-    }
+    run_job *job = user;
+    lw_terminal_params *p = &job->params[t];
     const lw_downtime_result *r = job->r;
     double spec[3 * LW_TERMINAL_N_SPECTRUM];
-    for (;;) {
-        pthread_mutex_lock(&job->lock);
-        int idx = job->status < 0 ? job->total : job->next++;
-        pthread_mutex_unlock(&job->lock);
-        if (idx >= job->total)
-            break;
+    const int idx = (int)item;
+    {
         int node = idx % r->n_nodes, hs_node = (idx / r->n_nodes) % r->n_hs_nodes;
         int dir = (idx / (r->n_nodes * r->n_hs_nodes)) % r->n_directions;
         int lay = idx / (r->n_nodes * r->n_hs_nodes * r->n_directions);
@@ -305,10 +296,8 @@ static void *run_worker(void *arg)
         const lw_dt_layout *L = &r->layouts[lay];
         double alpha = -r->directions_deg[dir]; /* the seed's angle (terminal.h) */
         lw_terminal_row row;
-        lw_error err;
-        lw_error_clear(&err);
         int st = lw_terminal_layout(p, job->hull, (const double (*)[3])job->K, L->length,
-                                    L->crest, &L->shore, alpha, &row, spec, &err);
+                                    L->crest, &L->shore, alpha, &row, spec, err);
         surface_node sn;
         memset(&sn, 0, sizeof sn);
         if (st >= 0) {
@@ -341,22 +330,17 @@ static void *run_worker(void *arg)
             sn.tzlf[LW_DT_HEAVE] = sn.tzlf[LW_DT_ROLL] = sn.tzlf[LW_DT_PITCH] = sn.tzlf[LW_DT_SWAY];
             sn.flags = row.flags;
         }
-        pthread_mutex_lock(&job->lock);
-        if (st < 0 && job->status >= 0) {
-            job->status = st;
-            job->err = err;
-            lw_error_prefix(&job->err, "downtime: terminal run for L_b %g m, R_c %g m, direction "
+        if (st < 0)
+            lw_error_prefix(err, "downtime: terminal run for L_b %g m, R_c %g m, direction "
                             "%g deg, H_s %g m, T_p %g s: ", L->length, L->crest,
                             r->directions_deg[dir], r->nodes_hs[hs_node], r->nodes_tp[node]);
-        } else if (st >= 0)
-            job->nodes[idx] = sn;
-        int done = ++job->r->terminal_runs;
+        else
+            job->nodes[idx] = sn; /* its own entry */
+        pthread_mutex_lock(&job->lock);
+        ++job->r->terminal_runs;
         pthread_mutex_unlock(&job->lock);
-        if (job->dp->progress)
-            job->dp->progress(job->dp->progress_user, done, job->total);
+        return st;
     }
-    lw_free(p);
-    return NULL;
 }
 
 static double now_s(void)
@@ -560,27 +544,20 @@ int lw_downtime_run(const lw_terminal_params *tp_in, const lw_downtime_params *d
         if (status < 0)
             goto done;
     }
-    lw_error_clear(&job.err);
     pthread_mutex_init(&job.lock, NULL);
-    int nt = tp->threads > 0 ? tp->threads : 2;
-    if (nt > job.total)
-        nt = job.total;
-    pthread_t th[64];
-    int started = 0;
-    for (int t = 1; t < nt; ++t)
-        if (pthread_create(&th[started], NULL, run_worker, &job) == 0)
-            ++started;
-    run_worker(&job);
-    for (int t = 0; t < started; ++t)
-        pthread_join(th[t], NULL);
+    lw_runner_options ro = {.threads = tp->threads > 0 ? tp->threads : 2,
+                            .progress = dp->progress, .progress_user = dp->progress_user};
+    const int nw = lw_runner_workers(job.total, &ro);
+    job.params = lw_malloc((size_t)nw * sizeof *job.params);
+    if (!job.params)
+        status = lw_fail(err, LW_ENOMEM, "downtime: out of memory");
+    else
+        status = lw_runner_for(job.total, run_item, &job, &ro, NULL, err);
+    lw_free(job.params);
     pthread_mutex_destroy(&job.lock);
     r->time_terminal = now_s() - t0;
-    if (job.status < 0) {
-        if (err)
-            *err = job.err;
-        status = job.status;
+    if (status < 0)
         goto done;
-    }
     /* every row of every layout */
     double t1 = now_s(), tz_ratio;
     status = wave_tz_ratio(tp, &tz_ratio, err);
