@@ -3,6 +3,7 @@
 #include "splu.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <string.h>
 
 #include <umfpack.h>
@@ -28,6 +29,23 @@ struct lw_splu_numeric {
     double *ax;           /* n complex: A x scratch for the residual */
 };
 
+/* SuiteSparse's allocations (UMFPACK's symbolic and numeric objects and work arrays) go
+ * through leeward's allocator, so the allocation-failure sweep reaches them too
+ * (tests/cli/test_alloc_failure.c).  SuiteSparse_config is process-wide and must be set
+ * before any SuiteSparse call runs on another thread: once, from every entry point that
+ * leads to UMFPACK (the plan's set-up runs them before any sweep thread exists). */
+static void route_allocations(void)
+{
+    SuiteSparse_config.malloc_func = lw_malloc;
+    SuiteSparse_config.calloc_func = lw_calloc;
+    SuiteSparse_config.realloc_func = lw_realloc;
+    SuiteSparse_config.free_func = lw_free;
+}
+
+static pthread_once_t route_once = PTHREAD_ONCE_INIT;
+
+static void use_lw_alloc(void) { pthread_once(&route_once, route_allocations); }
+
 static int map_status(long status, const char *what, lw_error *err)
 {
     if (status == UMFPACK_OK)
@@ -49,6 +67,7 @@ int lw_splu_analyze(lw_splu_symbolic **symbolic, long n, const long *col_ptr, co
     if (!symbolic || n < 1 || !col_ptr || !row_idx)
         return lw_fail(err, LW_EINVAL, "lw_splu_analyze: bad argument (n = %ld)", n);
     *symbolic = NULL;
+    use_lw_alloc();
     lw_splu_symbolic *s = lw_calloc(1, sizeof *s);
     if (!s)
         return lw_fail(err, LW_ENOMEM, "sparse LU: out of memory");
@@ -212,6 +231,7 @@ int lw_splu_real_factor(lw_splu_real **out, long n, const long *col_ptr, const l
     if (!out || n < 1 || !col_ptr || !row_idx || !values)
         return lw_fail(err, LW_EINVAL, "lw_splu_real_factor: bad argument (n = %ld)", n);
     *out = NULL;
+    use_lw_alloc();
     lw_splu_real *h = lw_calloc(1, sizeof *h);
     if (!h)
         return lw_fail(err, LW_ENOMEM, "sparse LU: out of memory");
