@@ -76,8 +76,9 @@ static int check_range(const lw_case_locator *loc, const char *key, double v, do
         snprintf(range, sizeof range, "%s %g %s", lo_open ? ">" : ">=", lo, unit);
     else
         snprintf(range, sizeof range, "%s%g to %g %s", lo_open ? "above " : "", lo, hi, unit);
-    return lw_fail(err, LW_EINVAL, "%s: key '%s' = %g is out of range (allowed: finite, %s)",
-                   lw_case_where(loc, key, where, sizeof where), key, v, range);
+    return lw_fail_key(err, LW_EINVAL, key,
+                       "%s: key '%s' = %g is out of range (allowed: finite, %s)",
+                       lw_case_where(loc, key, where, sizeof where), key, v, range);
 }
 
 static int validate_wavefield(const lw_case *c, const lw_case_locator *loc, lw_error *err);
@@ -316,27 +317,14 @@ void lw_case_wavefield_params(const lw_case *c, lw_wavefield_params *p)
     p->map = c->map;
 }
 
-/* Stands in for the floating breakwater's T(omega) during validation: the command
- * supplies the real one (this case's own hydrodynamics and motions). */
-static int transmission_not_yet_built(void *ctx, double omega, double complex *t, lw_error *err)
-{
-    (void)ctx;
-    *t = 1.0;
-    return lw_fail(err, LW_EINVAL, "floating breakwater transmission at %g rad/s requested "
-                   "before the motion model was built", omega);
-}
-
 /* The wave field's own validation, its message pointed at the key it names. */
 static int validate_wavefield(const lw_case *c, const lw_case_locator *loc, lw_error *err)
 {
     lw_wavefield_params p;
     lw_case_wavefield_params(c, &p);
-    if (c->breakwater.type == LW_BREAKWATER_FLOATING) {
-        /* the transmission comes from this case's own section, body and mooring */
-        p.breakwater.floating_transmission = transmission_not_yet_built;
-        p.breakwater.floating_ctx = NULL;
-    }
-    int st = lw_wavefield_params_validate(&p, err);
+    /* a floating breakwater's transmission comes from this case's own section, body and
+     * mooring: the command builds it (and the wave field checks it then) */
+    int st = lw_wavefield_params_check(&p, LW_WF_CHECK_DEFER_TRANSMISSION, err);
     if (st == LW_OK)
         return st;
     return lw_case_error_at_key(loc, err);

@@ -361,9 +361,8 @@ const char *lw_case_where(const lw_case_locator *loc, const char *key_path, char
 
 int lw_case_error_at_key(const lw_case_locator *loc, lw_error *err)
 {
-    char key[128] = "", where[1100];
-    sscanf(err->message, "%127[]A-Za-z0-9_.[]", key); /* ']' first: a member of the set */
-    lw_case_where(loc, key, where, sizeof where);
+    char where[1100];
+    lw_case_where(loc, err->key, where, sizeof where); /* the validator's key ("": the file) */
     return lw_error_prefix(err, "%s: ", where);
 }
 
@@ -1491,12 +1490,8 @@ int lw_case_locate_error(const lw_case_locator *loc, lw_error *err)
     size_t flen = strlen(loc->file);
     if (flen && !strncmp(err->message, loc->file, flen))
         return err->code; /* already located */
-    char key[128] = "";
-    sscanf(err->message, "%127[]A-Za-z0-9_.[]", key);
-    size_t n = strlen(key);
-    const char *after = err->message + n;
-    /* only "key: ..." and "key = ..." messages name a key ("terminal study of ..." does not) */
-    if (!n || (after[0] != ':' && strncmp(after, " = ", 3) != 0) || !locator_find(loc, key))
+    /* only errors that name a key of this file (the validators' lw_fail_key) are located */
+    if (!err->key[0] || !locator_find(loc, err->key))
         return err->code;
     return lw_case_error_at_key(loc, err);
 }

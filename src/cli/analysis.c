@@ -132,7 +132,7 @@ static int check_mesh_size(const lw_case *c, const lw_rect_mesh_params *p, doubl
     long limit = unknowns_limit(c, limit_text, sizeof limit_text);
     if (info.fits && info.nodes <= (double)limit)
         return LW_OK;
-    return lw_fail(err, LW_EINVAL,
+    return lw_fail_key(err, LW_EINVAL, "frequencies",
                    "frequencies: the top frequency %g Hz (shortest wavelength %.3g m, elements of "
                    "%.3g m on the free surface) needs a mesh of about %.3g unknowns (%.0f x %.0f "
                    "grid lines%s) and about %.3g GB; above %s. Lower the top frequency (were "

@@ -107,6 +107,11 @@ static int motion_analysis(const lw_case *c, double mesh_hz, lw_analysis_pool *p
 }
 
 /* The sea state's key as the case wrote it, its value and unit, for messages. */
+static const char *peak_key_name(const lw_case *c)
+{
+    return c->sea_state.tp_s > 0 ? "sea_state.tp_s" : "sea_state.fp_hz";
+}
+
 static void peak_key(const lw_case *c, char *buf, size_t size)
 {
     if (c->sea_state.tp_s > 0)
@@ -130,7 +135,7 @@ static int check_sea_state_in_sweep(const lw_case *c, lw_error *err)
         return LW_OK;
     char key[128];
     peak_key(c, key, sizeof key);
-    return lw_fail(err, LW_EINVAL,
+    return lw_fail_key(err, LW_EINVAL, peak_key_name(c),
                    "%s: the spectral peak lies outside the frequency sweep %g to %g Hz "
                    "('frequencies'), which the model covers; the response spectra are "
                    "integrated from 0.4 f_p to 6 f_p = %.4g to %.4g Hz. Extend 'frequencies' "
@@ -377,7 +382,7 @@ int lw_motion_run_compute_pooled(const lw_case *c, int with_response, lw_analysi
         _Static_assert(LW_MOTION_MAX_LINES >= LW_CASE_MAX_LINES,
                        "the motion analysis must take every mooring the case file allows");
         if (c->n_lines > LW_MOTION_MAX_LINES) {
-            st = lw_fail(err, LW_EINVAL, "mooring.lines: %d mooring lines; the motion analysis "
+            st = lw_fail_key(err, LW_EINVAL, "mooring.lines", "mooring.lines: %d mooring lines; the motion analysis "
                          "takes at most %d", c->n_lines, LW_MOTION_MAX_LINES);
             goto fail;
         }
@@ -487,10 +492,14 @@ static int first_order(const lw_case *c, lw_motion_run *r, const lw_mooring_matr
     if (st == LW_EPHYSICS) {
         /* point at what sets the instability: the centre of gravity for roll (GM), the
          * mooring for sway and heave (main adds the file:line:column) */
+        const char *key = strstr(err->message, "unstable in roll") ? "body.centre_of_gravity.z"
+                          : c->n_lines > 0                          ? "mooring.lines"
+                                                                    : "body";
         if (strstr(err->message, "unstable in roll"))
             lw_error_prefix(err, "body.centre_of_gravity.z = %g m: ", c->body.cog_z);
         else
-            lw_error_prefix(err, "%s: ", c->n_lines > 0 ? "mooring.lines" : "body");
+            lw_error_prefix(err, "%s: ", key);
+        lw_error_set_key(err, key);
     }
     if (st < 0)
         return st;
@@ -581,6 +590,7 @@ static int first_order(const lw_case *c, lw_motion_run *r, const lw_mooring_matr
                                  "the sweep covers %g to %g Hz): ",
                             key, 0.4 * c->sea_state.fp_hz, 6.0 * c->sea_state.fp_hz,
                             c->frequencies_hz[0], c->frequencies_hz[c->n_frequencies - 1]);
+            lw_error_set_key(err, peak_key_name(c));
         }
         if (st < 0)
             return st;

@@ -169,7 +169,7 @@ int lw_drift_run_compute(const lw_case *c, lw_motion_run *r, lw_error *err)
 {
     lw_drift_run *d = lw_calloc(1, sizeof *d);
     if (!d)
-        return lw_fail(err, LW_ENOMEM, "drift: out of memory");
+        return lw_fail_key(err, LW_ENOMEM, "drift", "drift: out of memory");
     r->drift = d;
     const lw_section_props *sec = lw_analysis_section(r->analysis);
     lw_hydro_plan *plan = lw_analysis_plan(r->analysis);
@@ -200,14 +200,14 @@ int lw_drift_run_compute(const lw_case *c, lw_motion_run *r, lw_error *err)
         d->rao_forms = lw_malloc((size_t)(r->n > 0 ? r->n : 1) * sizeof *d->rao_forms);
     if (!d->rao_fixed_sway || (field && !d->rao_forms)) {
         lw_body_field_free(&field);
-        return lw_fail(err, LW_ENOMEM, "drift: out of memory");
+        return lw_fail_key(err, LW_ENOMEM, "drift", "drift: out of memory");
     }
     /* the RAO frequencies' fields in one batch on both threads (the sweep kept them: no
      * solve), then taken one by one below */
     {
         double *rao_omega = lw_malloc((size_t)(r->n > 0 ? r->n : 1) * sizeof *rao_omega);
         if (!rao_omega)
-            st = lw_fail(err, LW_ENOMEM, "drift: out of memory");
+            st = lw_fail_key(err, LW_ENOMEM, "drift", "drift: out of memory");
         for (int i = 0; st == LW_OK && i < r->n; ++i)
             rao_omega[i] = r->hydro[i].omega;
         if (st == LW_OK)
@@ -244,7 +244,7 @@ int lw_drift_run_compute(const lw_case *c, lw_motion_run *r, lw_error *err)
     lw_drift_form *forms = field ? lw_malloc((size_t)cap * sizeof *forms) : NULL;
     lw_motion *osys = NULL;
     if (!omega || !D || !hps || (field && !forms)) {
-        st = lw_fail(err, LW_ENOMEM, "drift: out of memory for the sea-state table");
+        st = lw_fail_key(err, LW_ENOMEM, "drift", "drift: out of memory for the sea-state table");
         goto done;
     }
     int n = 0;

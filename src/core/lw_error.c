@@ -6,13 +6,15 @@
 #include <string.h>
 
 int lw_error_set_at(lw_error *err, int code, const char *src_file, int src_line,
-                    const char *fmt, ...)
+                    const char *function, const char *key, const char *fmt, ...)
 {
     if (!err)
         return code;
     err->code = code;
     err->src_file = src_file;
     err->src_line = src_line;
+    err->function = function;
+    snprintf(err->key, sizeof err->key, "%s", key ? key : "");
     va_list ap;
     va_start(ap, fmt);
     vsnprintf(err->message, sizeof err->message, fmt, ap);
@@ -40,6 +42,15 @@ int lw_error_prefix(lw_error *err, const char *fmt, ...)
     memcpy(joined + np, err->message, nm);
     joined[np + nm] = '\0';
     memcpy(err->message, joined, sizeof joined);
+    err->key[0] = '\0';
+    return err->code;
+}
+
+int lw_error_set_key(lw_error *err, const char *key)
+{
+    if (!err)
+        return LW_OK;
+    snprintf(err->key, sizeof err->key, "%s", key ? key : "");
     return err->code;
 }
 
@@ -51,6 +62,8 @@ void lw_error_clear(lw_error *err)
     err->message[0] = '\0';
     err->src_file = NULL;
     err->src_line = 0;
+    err->function = NULL;
+    err->key[0] = '\0';
 }
 
 const char *lw_status_name(int code)
@@ -66,6 +79,8 @@ const char *lw_status_name(int code)
     case LW_EPHYSICS: return "physically impossible set-up";
     case LW_ENOTSUP: return "not supported";
     case LW_EINTR: return "interrupted";
+    case LW_WARN_ACCURACY: return "warning: accuracy";
+    case LW_WARN_RANGE: return "warning: outside the verified range";
     default: return "unknown error";
     }
 }

@@ -63,8 +63,8 @@ void lw_downtime_params_defaults(lw_downtime_params *p)
 #define RANGE(key, v, lo, hi)                                                                 \
     do {                                                                                      \
         if (!((v) >= (lo) && (v) <= (hi)))                                                    \
-            return lw_fail(err, LW_EINVAL, "%s = %g: must be in [%g, %g]", key, (double)(v),  \
-                           (double)(lo), (double)(hi));                                       \
+            return lw_fail_key(err, LW_EINVAL, key, "%s = %g: must be in [%g, %g]", key,      \
+                               (double)(v), (double)(lo), (double)(hi));                      \
     } while (0)
 
 int lw_downtime_params_validate(const lw_downtime_params *p, lw_error *err)
@@ -83,9 +83,12 @@ int lw_downtime_params_validate(const lw_downtime_params *p, lw_error *err)
     RANGE("downtime.loads.wire_mbl", p->wire_mbl, 0.0, 1e9);
     RANGE("downtime.loads.fender_rated_reaction", p->fender_rated_reaction, 0.0, 1e9);
     for (int m = 0; m < LW_DT_N_MOTIONS; ++m)
-        if (p->motions.has[m] && !(p->motions.limit[m] > 0 && isfinite(p->motions.limit[m])))
-            return lw_fail(err, LW_EINVAL, "downtime.limits.%s = %g: must be > 0",
-                           lw_dt_motion_names[m], p->motions.limit[m]);
+        if (p->motions.has[m] && !(p->motions.limit[m] > 0 && isfinite(p->motions.limit[m]))) {
+            char key[64];
+            snprintf(key, sizeof key, "downtime.limits.%s", lw_dt_motion_names[m]);
+            return lw_fail_key(err, LW_EINVAL, key, "%s = %g: must be > 0", key,
+                               p->motions.limit[m]);
+        }
     return LW_OK;
 }
 
@@ -330,11 +333,12 @@ static int run_item(void *user, int t, long item, lw_error *err)
             sn.tzlf[LW_DT_HEAVE] = sn.tzlf[LW_DT_ROLL] = sn.tzlf[LW_DT_PITCH] = sn.tzlf[LW_DT_SWAY];
             sn.flags = row.flags;
         }
-        if (st < 0)
+        if (st < 0) {
             lw_error_prefix(err, "downtime: terminal run for L_b %g m, R_c %g m, direction "
                             "%g deg, H_s %g m, T_p %g s: ", L->length, L->crest,
                             r->directions_deg[dir], r->nodes_hs[hs_node], r->nodes_tp[node]);
-        else
+            lw_error_set_key(err, "downtime");
+        } else
             job->nodes[idx] = sn; /* its own entry */
         pthread_mutex_lock(&job->lock);
         ++job->r->terminal_runs;
@@ -429,7 +433,7 @@ int lw_downtime_run(const lw_terminal_params *tp_in, const lw_downtime_params *d
         return lw_fail(err, LW_EINVAL, "%s: no climate rows", climate->source);
     lw_terminal_params *tp = lw_malloc(sizeof *tp);
     if (!tp)
-        return lw_fail(err, LW_ENOMEM, "downtime: out of memory");
+        return lw_fail_key(err, LW_ENOMEM, "downtime", "downtime: out of memory");
     *tp = *tp_in;
     tp->sea.spectrum = dp->spectrum;
     tp->sea.gamma = dp->spectrum == LW_WF_SPECTRUM_JONSWAP ? dp->gamma : 1.0;
@@ -444,14 +448,14 @@ int lw_downtime_run(const lw_terminal_params *tp_in, const lw_downtime_params *d
         goto done;
     r = lw_calloc(1, sizeof *r);
     if (!r) {
-        status = lw_fail(err, LW_ENOMEM, "downtime: out of memory");
+        status = lw_fail_key(err, LW_ENOMEM, "downtime", "downtime: out of memory");
         goto done;
     }
     /* directions: the terminal takes waves toward the coast (seed angle 1..179 deg) */
     double tp_lo = INFINITY, tp_hi = -INFINITY;
     double *tps = lw_malloc((size_t)climate->n_rows * sizeof *tps);
     if (!tps) {
-        status = lw_fail(err, LW_ENOMEM, "downtime: out of memory");
+        status = lw_fail_key(err, LW_ENOMEM, "downtime", "downtime: out of memory");
         goto done;
     }
     for (int i = 0; i < climate->n_rows; ++i) {
@@ -509,7 +513,7 @@ int lw_downtime_run(const lw_terminal_params *tp_in, const lw_downtime_params *d
     size_t n_surface = (size_t)r->n_layouts * r->n_directions * r->n_hs_nodes * r->n_nodes;
     nodes = lw_calloc(n_surface, sizeof *nodes);
     if (!r->layouts || !r->rows || !nodes) {
-        status = lw_fail(err, LW_ENOMEM, "downtime: out of memory (%d layouts x %d rows)",
+        status = lw_fail_key(err, LW_ENOMEM, "downtime", "downtime: out of memory (%d layouts x %d rows)",
                          r->n_layouts, r->n_rows);
         goto done;
     }
@@ -550,7 +554,7 @@ int lw_downtime_run(const lw_terminal_params *tp_in, const lw_downtime_params *d
     const int nw = lw_runner_workers(job.total, &ro);
     job.params = lw_malloc((size_t)nw * sizeof *job.params);
     if (!job.params)
-        status = lw_fail(err, LW_ENOMEM, "downtime: out of memory");
+        status = lw_fail_key(err, LW_ENOMEM, "downtime", "downtime: out of memory");
     else
         status = lw_runner_for(job.total, run_item, &job, &ro, NULL, err);
     lw_free(job.params);

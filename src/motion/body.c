@@ -8,16 +8,16 @@
 int lw_body_check(const lw_body *body, lw_error *err)
 {
     if (!body)
-        return lw_fail(err, LW_EINVAL, "body: no body given");
+        return lw_fail_key(err, LW_EINVAL, "body", "body: no body given");
     if (!(isfinite(body->mass) && body->mass > 0))
-        return lw_fail(err, LW_EINVAL, "body: mass = %g kg (must be > 0)", body->mass);
+        return lw_fail_key(err, LW_EINVAL, "body", "body: mass = %g kg (must be > 0)", body->mass);
     if (!(isfinite(body->roll_inertia) && body->roll_inertia > 0))
-        return lw_fail(err, LW_EINVAL, "body: roll_inertia = %g kg m^2 (must be > 0)",
+        return lw_fail_key(err, LW_EINVAL, "body", "body: roll_inertia = %g kg m^2 (must be > 0)",
                        body->roll_inertia);
     if (!(isfinite(body->length) && body->length > 0))
-        return lw_fail(err, LW_EINVAL, "body: length = %g m (must be > 0)", body->length);
+        return lw_fail_key(err, LW_EINVAL, "body", "body: length = %g m (must be > 0)", body->length);
     if (!isfinite(body->cog_x) || !isfinite(body->cog_z))
-        return lw_fail(err, LW_EINVAL, "body: centre of gravity (%g, %g) is not finite",
+        return lw_fail_key(err, LW_EINVAL, "body", "body: centre of gravity (%g, %g) is not finite",
                        body->cog_x, body->cog_z);
     return LW_OK;
 }

@@ -129,10 +129,25 @@ void lw_terminal_params_defaults(lw_terminal_params *p)
 #define RANGE_AT(key, v, lo, hi)                                                             \
     do {                                                                                     \
         if (!((v) >= (lo) && (v) <= (hi)))                                                   \
-            return lw_fail(err, LW_EINVAL, "%s = %g: must be in [%g, %g]", key, (double)(v), \
-                           (double)(lo), (double)(hi));                                      \
+            return lw_fail_key(err, LW_EINVAL, key, "%s = %g: must be in [%g, %g]", key,     \
+                               (double)(v), (double)(lo), (double)(hi));                     \
     } while (0)
 #define RANGE(key, v, lo, hi) RANGE_AT("terminal." key, v, lo, hi)
+/* the entry count of a list: the error is about the list's key */
+#define RANGE_COUNT(key, v, lo, hi)                                                          \
+    do {                                                                                     \
+        if (!((v) >= (lo) && (v) <= (hi)))                                                   \
+            return lw_fail_key(err, LW_EINVAL, "terminal." key,                              \
+                               "terminal." key " (count) = %g: must be in [%g, %g]",          \
+                               (double)(v), (double)(lo), (double)(hi));                     \
+    } while (0)
+
+/* "terminal.ship.offsets[i].field" into buf */
+static const char *key_of(char *buf, size_t size, int i, const char *field)
+{
+    snprintf(buf, size, "terminal.ship.offsets[%d].%s", i, field);
+    return buf;
+}
 
 int lw_terminal_params_validate(const lw_terminal_params *p, lw_error *err)
 {
@@ -145,7 +160,7 @@ int lw_terminal_params_validate(const lw_terminal_params *p, lw_error *err)
     RANGE_AT("breakwater.crest_width", p->breakwater.crest_width, 0.1, 1000.0);
     RANGE_AT("breakwater.seaward_slope", p->breakwater.seaward_slope, 0.01, 10.0);
     if (p->breakwater.type != LW_BREAKWATER_RUBBLE_MOUND && p->breakwater.type != LW_BREAKWATER_IMPERMEABLE)
-        return lw_fail(err, LW_EINVAL, "terminal.breakwater.type = %d: must be rubble_mound (0) or "
+        return lw_fail_key(err, LW_EINVAL, "terminal.breakwater.type", "terminal.breakwater.type = %d: must be rubble_mound (0) or "
                        "impermeable (1)", (int)p->breakwater.type);
     const lw_terminal_ship *s = &p->ship;
     RANGE("ship.length_pp", s->length_pp, 10.0, 600.0);
@@ -164,26 +179,30 @@ int lw_terminal_params_validate(const lw_terminal_params *p, lw_error *err)
     RANGE("ship.bilge_keel_length", s->bilge_keel_length, 0.0, 1.0);
     if (p->radiation_model != LW_TERMINAL_RADIATION_HASKIND_3D &&
         p->radiation_model != LW_TERMINAL_RADIATION_STRIP)
-        return lw_fail(err, LW_EINVAL, "terminal.radiation_damping = %d: must be haskind_3d or strip",
+        return lw_fail_key(err, LW_EINVAL, "terminal.radiation_damping", "terminal.radiation_damping = %d: must be haskind_3d or strip",
                        p->radiation_model);
     if (s->n_offsets == 1 || s->n_offsets > LW_TERMINAL_MAX_OFFSETS || s->n_offsets < 0)
-        return lw_fail(err, LW_EINVAL, "terminal.ship.offsets: %d stations (must be 0 or 2..%d)",
+        return lw_fail_key(err, LW_EINVAL, "terminal.ship.offsets", "terminal.ship.offsets: %d stations (must be 0 or 2..%d)",
                        s->n_offsets, LW_TERMINAL_MAX_OFFSETS);
     if (s->n_offsets == 0 && (s->n_strips < 4 || s->n_strips > 200))
-        return lw_fail(err, LW_EINVAL, "terminal.ship.strips = %d: must be in [4, 200]", s->n_strips);
+        return lw_fail_key(err, LW_EINVAL, "terminal.ship.strips", "terminal.ship.strips = %d: must be in [4, 200]", s->n_strips);
     for (int i = 0; i < s->n_offsets; ++i) {
         const double *o = s->offsets[i];
+        char key[80];
         if (i > 0 && !(o[0] > s->offsets[i - 1][0]))
-            return lw_fail(err, LW_EINVAL, "terminal.ship.offsets[%d].x = %g m: must exceed the "
-                           "previous station's %g m", i, o[0], s->offsets[i - 1][0]);
+            return lw_fail_key(err, LW_EINVAL, key_of(key, sizeof key, i, "x"),
+                               "%s = %g m: must exceed the previous station's %g m", key, o[0],
+                               s->offsets[i - 1][0]);
         if (!(o[1] > 0 && o[1] <= 100))
-            return lw_fail(err, LW_EINVAL, "terminal.ship.offsets[%d].beam = %g m: must be in (0, 100]", i, o[1]);
+            return lw_fail_key(err, LW_EINVAL, key_of(key, sizeof key, i, "beam"),
+                               "%s = %g m: must be in (0, 100]", key, o[1]);
         if (!(o[2] > 0 && o[2] < p->water.depth))
-            return lw_fail(err, LW_EINVAL, "terminal.ship.offsets[%d].draft = %g m: must be in (0, %g)",
-                           i, o[2], p->water.depth);
+            return lw_fail_key(err, LW_EINVAL, key_of(key, sizeof key, i, "draft"),
+                               "%s = %g m: must be in (0, %g)", key, o[2], p->water.depth);
         if (!(o[3] >= 0 && o[3] < fmin(0.5 * o[1], o[2])))
-            return lw_fail(err, LW_EINVAL, "terminal.ship.offsets[%d].bilge_radius = %g m: must be in "
-                           "[0, %g)", i, o[3], fmin(0.5 * o[1], o[2]));
+            return lw_fail_key(err, LW_EINVAL, key_of(key, sizeof key, i, "bilge_radius"),
+                               "%s = %g m: must be in [0, %g)", key, o[3],
+                               fmin(0.5 * o[1], o[2]));
     }
     const lw_terminal_mooring_params *m = &p->mooring;
     RANGE("mooring.pretension", m->pretension, 1e3, 0.5 * m->tail_mbl);
@@ -213,10 +232,10 @@ int lw_terminal_params_validate(const lw_terminal_params *p, lw_error *err)
     RANGE("transfer.from_hz", p->transfer_f_min, 1e-4, p->transfer_f_max);
     RANGE("transfer.to_hz", p->transfer_f_max, 1e-4, 5.0);
     RANGE("transfer.direction_deg", p->transfer_direction_deg, 1.0, 179.0);
-    RANGE("study.breakwater_lengths (count)", p->n_lengths, 1, LW_TERMINAL_MAX_LIST);
-    RANGE("study.crest_heights (count)", p->n_crests, 1, LW_TERMINAL_MAX_LIST);
-    RANGE("study.shores (count)", p->n_shores, 1, LW_TERMINAL_MAX_LIST);
-    RANGE("study.directions_deg (count)", p->n_directions, 1, LW_TERMINAL_MAX_LIST);
+    RANGE_COUNT("study.breakwater_lengths", p->n_lengths, 1, LW_TERMINAL_MAX_LIST);
+    RANGE_COUNT("study.crest_heights", p->n_crests, 1, LW_TERMINAL_MAX_LIST);
+    RANGE_COUNT("study.shores", p->n_shores, 1, LW_TERMINAL_MAX_LIST);
+    RANGE_COUNT("study.directions_deg", p->n_directions, 1, LW_TERMINAL_MAX_LIST);
     for (int i = 0; i < p->n_lengths; ++i) {
         char key[80];
         snprintf(key, sizeof key, "terminal.study.breakwater_lengths[%d]", i);

@@ -130,6 +130,11 @@ void lw_wavefield_params_defaults(lw_wavefield_params *p);
 /* Check every value; on failure LW_EINVAL and a message "KEY = value: must be RANGE", KEY the
  * case-file key (e.g. "breakwater.length"), so the caller can add file:line. */
 int lw_wavefield_params_validate(const lw_wavefield_params *p, lw_error *err);
+/* The same with options: LW_WF_CHECK_DEFER_TRANSMISSION accepts a floating breakwater whose
+ * transmission T(omega) is not set yet (case validation: the command builds it from the case's
+ * own section, body and mooring before the wave field is created, which checks it again). */
+#define LW_WF_CHECK_DEFER_TRANSMISSION 1u
+int lw_wavefield_params_check(const lw_wavefield_params *p, unsigned flags, lw_error *err);
 
 /* The configured geometry and coefficients (copied from the parameters), and a cache of the
  * solved strip BEMs per (k, theta) (a mutex guards it: a handle may be shared by threads, which

@@ -139,7 +139,7 @@ int lw_wavefield_write_maps(const lw_wavefield *wf, const lw_wavefield_params *p
                             const char *dir, lw_wavefield_output_report *report, lw_error *err)
 {
     if (!p->has_map)
-        return lw_fail(err, LW_EINVAL, "map: no map grid given");
+        return lw_fail_key(err, LW_EINVAL, "map", "map: no map grid given");
     const lw_map_grid *m = &p->map;
     const lw_regular_waves *r = &p->regular;
     size_t npts = (size_t)m->nx * (size_t)m->ny;
