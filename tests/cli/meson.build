@@ -50,3 +50,6 @@ test('default_run_accuracy', executable('test_default_run_accuracy',
   'test_default_run_accuracy.c', link_with : lw_cli,
   include_directories : [lw_inc, test_inc], dependencies : lw_cli_deps),
   suite : 'cli', timeout : 600)
+# issue 16 point 4: the error record's key and function, located without re-parsing messages
+test('error_keys', executable('test_error_keys', 'test_error_keys.c', link_with : lw_cli,
+  include_directories : [lw_inc, test_inc], dependencies : lw_cli_deps), suite : 'cli')
