@@ -668,7 +668,20 @@ static int is_yaml_nonfinite(const char *v)
            !strcmp(v, ".Inf") || !strcmp(v, ".INF");
 }
 
-/* Turn the captured log into a message pointing at the key. */
+/* How many times the file has exactly this key path (a key given twice: libcyaml's
+ * "already seen" shares its status with a wrong type). */
+static int locator_count(const lw_case_locator *loc, const char *path)
+{
+    int n = 0;
+    for (int i = 0; loc && i < loc->n; ++i)
+        n += strcmp(key_path(loc, i), path) == 0;
+    return n;
+}
+
+/* Turn the captured log into a message pointing at the key.  The kind of error is taken from
+ * libcyaml's status code and leeward's own key locator, never from the wording of its log;
+ * the log supplies only the names and numbers it reports (the backtrace's key path and line,
+ * the offending key or value, the entry counts). */
 static int report_cyaml_error(const lw_case_locator *loc, const cyaml_log_capture *cap,
                               cyaml_err_t code, lw_error *err)
 {
@@ -676,23 +689,28 @@ static int report_cyaml_error(const lw_case_locator *loc, const cyaml_log_captur
         return lw_fail(err, LW_ENOMEM, "%s: out of memory reading the case", loc->file);
     const char *msg = cap->message[0] ? cap->message : cyaml_strerror(code);
     char path[256], key_path[300];
-    int missing = strstr(msg, "Missing required") != NULL;
+    int missing = code == CYAML_ERR_MAPPING_FIELD_MISSING;
     /* For a missing key libcyaml's innermost frame is the mapping's current field (the last
      * key seen, or its first field), not where the problem is: drop it. */
     int first = missing && cap->n_fields > 0 && !cap->field_is_entry[0] ? 1 : 0;
     /* A list with too few or too many entries: the innermost frame is the entry count. */
-    int entries = strstr(msg, "entries") != NULL;
+    int entries = code == CYAML_ERR_SEQUENCE_ENTRIES_MIN || code == CYAML_ERR_SEQUENCE_ENTRIES_MAX;
     if (entries && cap->n_fields > 0 && cap->field_is_entry[0])
         first = 1;
     backtrace_path(cap, first, path, sizeof path);
     snprintf(key_path, sizeof key_path, "%s", path);
     const char *named = NULL;
     char where[1100];
-    if ((named = strstr(msg, "Unexpected key: ")) != NULL) {
-        named += strlen("Unexpected key: ");
+    if (code == CYAML_ERR_INVALID_KEY) {
+        /* the key is the last item of the log line ("...: name") */
+        named = strrchr(msg, ':');
+        named = named ? named + 1 : msg;
+        while (*named == ' ')
+            named++;
         size_t n = strlen(key_path);
         /* the backtrace ends at the enclosing mapping's field */
-        snprintf(key_path + n, sizeof key_path - n, "%s%s", n ? "." : "", named);
+        snprintf(key_path + n, sizeof key_path - n, "%s%.*s", n ? "." : "",
+                 (int)(sizeof key_path - n - 2), named);
         lw_case_where(loc, key_path, where, sizeof where);
         return lw_fail(err, LW_EPARSE,
                        "%s: unknown key '%s' (see the case-file reference in README.md for the "
@@ -706,19 +724,26 @@ static int report_cyaml_error(const lw_case_locator *loc, const cyaml_log_captur
         snprintf(where, sizeof where, "%s:%d:%d", loc->file, cap->line, cap->column);
     else
         snprintf(where, sizeof where, "%s", loc->file);
-    if (strstr(msg, "already seen"))
+    if (code == CYAML_ERR_UNEXPECTED_EVENT && key_path[0] && locator_count(loc, key_path) > 1)
         return lw_fail(err, LW_EPARSE, "%s: duplicate key '%s' (each key may appear once)",
                        where, key_path[0] ? key_path : msg);
     if (missing && !path[0]) /* a top-level key: no line to point at */
         snprintf(where, sizeof where, "%s", loc->file);
     if (entries) {
-        unsigned have = 0, limit = 0;
-        if (sscanf(msg, "Insufficient entries (%u of %u min)", &have, &limit) == 2)
+        /* the numbers libcyaml reports, in order: (have of limit min) or (limit max) */
+        unsigned num[2] = {0, 0};
+        int got = 0;
+        for (const char *q = msg; *q && got < 2; ++q)
+            if (*q >= '0' && *q <= '9') {
+                num[got++] = (unsigned)strtoul(q, (char **)&q, 10);
+                --q;
+            }
+        if (code == CYAML_ERR_SEQUENCE_ENTRIES_MIN && got == 2)
             return lw_fail(err, LW_EPARSE, "%s: key '%s': the list has %u entries, at least %u "
-                           "needed", where, key_path, have, limit);
-        if (sscanf(msg, "Excessive entries (%u max)", &limit) == 1)
+                           "needed", where, key_path, num[0], num[1]);
+        if (code == CYAML_ERR_SEQUENCE_ENTRIES_MAX && got >= 1)
             return lw_fail(err, LW_EPARSE, "%s: key '%s': the list has more than %u entries",
-                           where, key_path, limit);
+                           where, key_path, num[0]);
     }
     if (missing) {
         const char *colon = strrchr(msg, ':');
@@ -729,9 +754,20 @@ static int report_cyaml_error(const lw_case_locator *loc, const cyaml_log_captur
                        path[0] ? "." : "", name, path[0] ? " in " : " at the top level",
                        path);
     }
-    const char *bad_value = strstr(msg, "value: ");
-    if (strstr(msg, "Invalid") && bad_value) {
-        bad_value += strlen("value: ");
+    /* a node of the wrong kind (libcyaml reports it as an invalid value or an unexpected
+     * event): the two event names it gives */
+    char expected[64], got[64];
+    if (sscanf(msg, "Expecting %63[A-Z_], got event: %63[A-Z_]", expected, got) == 2)
+        return lw_fail(err, LW_EPARSE, "%s: key '%s': expected %s, found %s (wrong type for "
+                       "this key)",
+                       where, key_path[0] ? key_path : "(top level)", yaml_kind_name(expected),
+                       yaml_kind_name(got));
+    /* the value is the last item of the log line ("...: 'text'") */
+    const char *bad_value = code == CYAML_ERR_INVALID_VALUE ? strrchr(msg, ':') : NULL;
+    if (bad_value) {
+        bad_value += 1;
+        while (*bad_value == ' ')
+            bad_value++;
         char value[128];
         snprintf(value, sizeof value, "%s", bad_value);
         size_t n = strlen(value);
@@ -747,12 +783,6 @@ static int report_cyaml_error(const lw_case_locator *loc, const cyaml_log_captur
         return lw_fail(err, LW_EPARSE, "%s: key '%s': %s (wrong type for this key)", where,
                        key_path, msg);
     }
-    char expected[64], got[64];
-    if (sscanf(msg, "Expecting %63[A-Z_], got event: %63[A-Z_]", expected, got) == 2)
-        return lw_fail(err, LW_EPARSE, "%s: key '%s': expected %s, found %s (wrong type for "
-                       "this key)",
-                       where, key_path[0] ? key_path : "(top level)", yaml_kind_name(expected),
-                       yaml_kind_name(got));
     if (key_path[0])
         return lw_fail(err, LW_EPARSE, "%s: key '%s': %s", where, key_path, msg);
     return lw_fail(err, LW_EPARSE, "%s: %s", where, msg);
