@@ -133,15 +133,15 @@ static int check_mesh_size(const lw_case *c, const lw_rect_mesh_params *p, doubl
     if (info.fits && info.nodes <= (double)limit)
         return LW_OK;
     return lw_fail_key(err, LW_EINVAL, "frequencies",
-                   "frequencies: the top frequency %g Hz (shortest wavelength %.3g m, elements of "
-                   "%.3g m on the free surface) needs a mesh of about %.3g unknowns (%.0f x %.0f "
-                   "grid lines%s) and about %.3g GB; above %s. Lower the top frequency (were "
-                   "they typed in rad/s? %g rad/s is %.4g Hz)%s",
-                   max_hz, info.shortest_wavelength, info.free_surface_element, info.nodes,
-                   info.x_lines, info.z_lines,
-                   info.fits ? "" : ", beyond the mesher's 4000 per direction",
-                   info.nodes * BYTES_PER_UNKNOWN / 1e9, limit_text, max_hz,
-                   max_hz / (2.0 * M_PI), info.fits ? " or raise fem.max_unknowns" : "");
+                       "frequencies: the top frequency %g Hz (shortest wavelength %.3g m, elements of "
+                       "%.3g m on the free surface) needs a mesh of about %.3g unknowns (%.0f x %.0f "
+                       "grid lines%s) and about %.3g GB; above %s. Lower the top frequency (were "
+                       "they typed in rad/s? %g rad/s is %.4g Hz)%s",
+                       max_hz, info.shortest_wavelength, info.free_surface_element, info.nodes,
+                       info.x_lines, info.z_lines,
+                       info.fits ? "" : ", beyond the mesher's 4000 per direction",
+                       info.nodes * BYTES_PER_UNKNOWN / 1e9, limit_text, max_hz,
+                       max_hz / (2.0 * M_PI), info.fits ? " or raise fem.max_unknowns" : "");
 }
 /* The highest frequency the mesh resolves: the mesher's rule (mesh_gen.c, PER_WAVELENGTH)
  * of 8 quadratic elements per wavelength along the free surface, applied to the longest

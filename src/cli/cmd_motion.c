@@ -382,8 +382,9 @@ int lw_motion_run_compute_pooled(const lw_case *c, int with_response, lw_analysi
         _Static_assert(LW_MOTION_MAX_LINES >= LW_CASE_MAX_LINES,
                        "the motion analysis must take every mooring the case file allows");
         if (c->n_lines > LW_MOTION_MAX_LINES) {
-            st = lw_fail_key(err, LW_EINVAL, "mooring.lines", "mooring.lines: %d mooring lines; the motion analysis "
-                         "takes at most %d", c->n_lines, LW_MOTION_MAX_LINES);
+            st = lw_fail_key(err, LW_EINVAL, "mooring.lines",
+                             "mooring.lines: %d mooring lines; the motion analysis "
+                             "takes at most %d", c->n_lines, LW_MOTION_MAX_LINES);
             goto fail;
         }
         st = lw_mooring_from_case(c, &r->mooring, err);

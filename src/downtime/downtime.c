@@ -513,8 +513,9 @@ int lw_downtime_run(const lw_terminal_params *tp_in, const lw_downtime_params *d
     size_t n_surface = (size_t)r->n_layouts * r->n_directions * r->n_hs_nodes * r->n_nodes;
     nodes = lw_calloc(n_surface, sizeof *nodes);
     if (!r->layouts || !r->rows || !nodes) {
-        status = lw_fail_key(err, LW_ENOMEM, "downtime", "downtime: out of memory (%d layouts x %d rows)",
-                         r->n_layouts, r->n_rows);
+        status = lw_fail_key(err, LW_ENOMEM, "downtime",
+                             "downtime: out of memory (%d layouts x %d rows)",
+                             r->n_layouts, r->n_rows);
         goto done;
     }
     for (int l = 0, idx = 0; l < tp->n_lengths; ++l)

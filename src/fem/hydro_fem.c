@@ -221,8 +221,9 @@ int lw_hydro_plan_create(lw_hydro_plan **plan, const lw_mesh *mesh, const lw_wat
         return lw_fail(err, LW_EINVAL, "FEM threads %d (must be 0 .. %d)", o.threads,
                        LW_RUNNER_MAX_THREADS);
     if (!(water->depth > 0) || !(water->density > 0) || !(water->gravity > 0))
-        return lw_fail_key(err, LW_EINVAL, "water", "water: depth %g m, density %g kg/m^3, gravity %g m/s^2 "
-                       "(all must be > 0)", water->depth, water->density, water->gravity);
+        return lw_fail_key(err, LW_EINVAL, "water",
+                           "water: depth %g m, density %g kg/m^3, gravity %g m/s^2 "
+                           "(all must be > 0)", water->depth, water->density, water->gravity);
     if (fabs(water->depth - mesh->depth) > 1e-9 * water->depth)
         return lw_fail(err, LW_EINVAL, "water depth %.12g m differs from the mesh depth %.12g m",
                        water->depth, mesh->depth);

@@ -52,11 +52,13 @@ int lw_mooring_create(lw_mooring **m, const lw_line_spec *lines, int n_lines, do
         return lw_fail_key(err, LW_EINVAL, "mooring", "mooring: no handle to create (NULL)");
     *m = NULL;
     if (n_lines < 0 || (n_lines > 0 && !lines))
-        return lw_fail_key(err, LW_EINVAL, "mooring", "mooring: %d line definitions at %p (need n >= 0 and "
-                       "a non-NULL array when n > 0)", n_lines, (const void *)lines);
+        return lw_fail_key(err, LW_EINVAL, "mooring",
+                           "mooring: %d line definitions at %p (need n >= 0 and "
+                           "a non-NULL array when n > 0)", n_lines, (const void *)lines);
     if (!isfinite(x_c) || !isfinite(z_c))
-        return lw_fail_key(err, LW_EPHYSICS, "mooring", "mooring: rotation centre (%g, %g) must be finite", x_c,
-                       z_c);
+        return lw_fail_key(err, LW_EPHYSICS, "mooring",
+                           "mooring: rotation centre (%g, %g) must be finite", x_c,
+                           z_c);
     lw_mooring *mo = lw_calloc(1, sizeof *mo);
     if (!mo)
         return lw_fail_key(err, LW_ENOMEM, "mooring", "mooring: out of memory");
@@ -70,7 +72,8 @@ int lw_mooring_create(lw_mooring **m, const lw_line_spec *lines, int n_lines, do
     mo->tension_sensitivity = lw_calloc(n, sizeof *mo->tension_sensitivity);
     if (!mo->specs || !mo->states || !mo->group_stiffness || !mo->tension_sensitivity) {
         lw_mooring_free(&mo);
-        return lw_fail_key(err, LW_ENOMEM, "mooring", "mooring: out of memory for %d lines", n_lines);
+        return lw_fail_key(err, LW_ENOMEM, "mooring",
+                           "mooring: out of memory for %d lines", n_lines);
     }
     for (int i = 0; i < n_lines; ++i) {
         mo->specs[i] = lines[i];

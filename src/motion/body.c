@@ -13,12 +13,13 @@ int lw_body_check(const lw_body *body, lw_error *err)
         return lw_fail_key(err, LW_EINVAL, "body", "body: mass = %g kg (must be > 0)", body->mass);
     if (!(isfinite(body->roll_inertia) && body->roll_inertia > 0))
         return lw_fail_key(err, LW_EINVAL, "body", "body: roll_inertia = %g kg m^2 (must be > 0)",
-                       body->roll_inertia);
+                           body->roll_inertia);
     if (!(isfinite(body->length) && body->length > 0))
-        return lw_fail_key(err, LW_EINVAL, "body", "body: length = %g m (must be > 0)", body->length);
+        return lw_fail_key(err, LW_EINVAL, "body",
+                           "body: length = %g m (must be > 0)", body->length);
     if (!isfinite(body->cog_x) || !isfinite(body->cog_z))
         return lw_fail_key(err, LW_EINVAL, "body", "body: centre of gravity (%g, %g) is not finite",
-                       body->cog_x, body->cog_z);
+                           body->cog_x, body->cog_z);
     return LW_OK;
 }
 

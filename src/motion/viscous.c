@@ -87,8 +87,9 @@ int lw_viscous_separation(lw_viscous_model *m, const lw_viscous_params *p,
         scale = fmax(scale, fabs(seg[i]));
     if (corners && n_given > 0) {
         if (n_given > LW_VISCOUS_MAX_CORNERS)
-            return lw_fail_key(err, LW_EINVAL, "damping.corners", "damping.corners: %d corners (at most %d)", n_given,
-                           LW_VISCOUS_MAX_CORNERS);
+            return lw_fail_key(err, LW_EINVAL, "damping.corners",
+                               "damping.corners: %d corners (at most %d)", n_given,
+                               LW_VISCOUS_MAX_CORNERS);
         for (int k = 0; k < n_given; ++k) {
             m->corner_x[k] = corners[2 * k];
             m->corner_z[k] = corners[2 * k + 1];

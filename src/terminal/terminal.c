@@ -160,8 +160,9 @@ int lw_terminal_params_validate(const lw_terminal_params *p, lw_error *err)
     RANGE_AT("breakwater.crest_width", p->breakwater.crest_width, 0.1, 1000.0);
     RANGE_AT("breakwater.seaward_slope", p->breakwater.seaward_slope, 0.01, 10.0);
     if (p->breakwater.type != LW_BREAKWATER_RUBBLE_MOUND && p->breakwater.type != LW_BREAKWATER_IMPERMEABLE)
-        return lw_fail_key(err, LW_EINVAL, "terminal.breakwater.type", "terminal.breakwater.type = %d: must be rubble_mound (0) or "
-                       "impermeable (1)", (int)p->breakwater.type);
+        return lw_fail_key(err, LW_EINVAL, "terminal.breakwater.type",
+                           "terminal.breakwater.type = %d: must be rubble_mound (0) or "
+                           "impermeable (1)", (int)p->breakwater.type);
     const lw_terminal_ship *s = &p->ship;
     RANGE("ship.length_pp", s->length_pp, 10.0, 600.0);
     RANGE("ship.beam", s->beam, 1.0, 100.0);
@@ -179,13 +180,16 @@ int lw_terminal_params_validate(const lw_terminal_params *p, lw_error *err)
     RANGE("ship.bilge_keel_length", s->bilge_keel_length, 0.0, 1.0);
     if (p->radiation_model != LW_TERMINAL_RADIATION_HASKIND_3D &&
         p->radiation_model != LW_TERMINAL_RADIATION_STRIP)
-        return lw_fail_key(err, LW_EINVAL, "terminal.radiation_damping", "terminal.radiation_damping = %d: must be haskind_3d or strip",
-                       p->radiation_model);
+        return lw_fail_key(err, LW_EINVAL, "terminal.radiation_damping",
+                           "terminal.radiation_damping = %d: must be haskind_3d or strip",
+                           p->radiation_model);
     if (s->n_offsets == 1 || s->n_offsets > LW_TERMINAL_MAX_OFFSETS || s->n_offsets < 0)
-        return lw_fail_key(err, LW_EINVAL, "terminal.ship.offsets", "terminal.ship.offsets: %d stations (must be 0 or 2..%d)",
-                       s->n_offsets, LW_TERMINAL_MAX_OFFSETS);
+        return lw_fail_key(err, LW_EINVAL, "terminal.ship.offsets",
+                           "terminal.ship.offsets: %d stations (must be 0 or 2..%d)",
+                           s->n_offsets, LW_TERMINAL_MAX_OFFSETS);
     if (s->n_offsets == 0 && (s->n_strips < 4 || s->n_strips > 200))
-        return lw_fail_key(err, LW_EINVAL, "terminal.ship.strips", "terminal.ship.strips = %d: must be in [4, 200]", s->n_strips);
+        return lw_fail_key(err, LW_EINVAL, "terminal.ship.strips",
+                           "terminal.ship.strips = %d: must be in [4, 200]", s->n_strips);
     for (int i = 0; i < s->n_offsets; ++i) {
         const double *o = s->offsets[i];
         char key[80];

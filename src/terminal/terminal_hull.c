@@ -289,9 +289,9 @@ static int hull_tables(lw_terminal_hull *h, const lw_terminal_params *p, lw_erro
     h->gm_l = h->C6[4][4] / (rg * V);
     if (!(h->gm_t > 0))
         return lw_fail_key(err, LW_EPHYSICS, "terminal.ship.kg",
-                       "terminal.ship.kg = %g m: the ship is unstable in roll (GM_T = %.3g m "
-                       "with KB %.3g m, BM %.3g m); KG must be below %.4g m",
-                       p->ship.kg, h->gm_t, keel + h->z_b, it / V, keel + h->z_b + it / V);
+                           "terminal.ship.kg = %g m: the ship is unstable in roll (GM_T = %.3g m "
+                           "with KB %.3g m, BM %.3g m); KG must be below %.4g m",
+                           p->ship.kg, h->gm_t, keel + h->z_b, it / V, keel + h->z_b + it / V);
     return LW_OK;
 }
 

@@ -34,40 +34,48 @@ double lw_spreading_s(double f, double fp, double s_max)
 int lw_sea_state_validate(const lw_sea_state *sea, lw_error *err)
 {
     if (!(sea->hs > 0 && sea->hs < 30))
-        return lw_fail_key(err, LW_EINVAL, "sea_state.hs", "sea_state.hs = %g m: must be in (0, 30)", sea->hs);
+        return lw_fail_key(err, LW_EINVAL, "sea_state.hs",
+                           "sea_state.hs = %g m: must be in (0, 30)", sea->hs);
     if (!(sea->tp > 0.5 && sea->tp < 60))
-        return lw_fail_key(err, LW_EINVAL, "sea_state.tp", "sea_state.tp = %g s: must be in (0.5, 60)", sea->tp);
+        return lw_fail_key(err, LW_EINVAL, "sea_state.tp",
+                           "sea_state.tp = %g s: must be in (0.5, 60)", sea->tp);
     if (sea->spectrum != LW_WF_SPECTRUM_PM && sea->spectrum != LW_WF_SPECTRUM_JONSWAP)
-        return lw_fail_key(err, LW_EINVAL, "sea_state.spectrum", "sea_state.spectrum = %d: must be pm or jonswap",
-                       (int)sea->spectrum);
+        return lw_fail_key(err, LW_EINVAL, "sea_state.spectrum",
+                           "sea_state.spectrum = %d: must be pm or jonswap",
+                           (int)sea->spectrum);
     if (sea->spectrum == LW_WF_SPECTRUM_JONSWAP && !(sea->gamma >= 1.0 && sea->gamma <= 10.0))
-        return lw_fail_key(err, LW_EINVAL, "sea_state.gamma", "sea_state.gamma = %g: must be in [1, 10]", sea->gamma);
+        return lw_fail_key(err, LW_EINVAL, "sea_state.gamma",
+                           "sea_state.gamma = %g: must be in [1, 10]", sea->gamma);
     if (!(sea->direction_deg > -180.0 && sea->direction_deg < 0.0))
         return lw_fail_key(err, LW_EINVAL, "sea_state.direction_deg",
-                       "sea_state.direction_deg = %g: must be in (-180, 0) (waves travelling "
-                       "toward the coast; -90 = normal incidence)",
-                       sea->direction_deg);
+                           "sea_state.direction_deg = %g: must be in (-180, 0) (waves travelling "
+                           "toward the coast; -90 = normal incidence)",
+                           sea->direction_deg);
     if (!(sea->s_max >= 0 && sea->s_max <= 200))
-        return lw_fail_key(err, LW_EINVAL, "sea_state.s_max", "sea_state.s_max = %g: must be in [0, 200] (0 = long-crested)",
-                       sea->s_max);
+        return lw_fail_key(err, LW_EINVAL, "sea_state.s_max",
+                           "sea_state.s_max = %g: must be in [0, 200] (0 = long-crested)",
+                           sea->s_max);
     if (sea->n_frequencies < 1 || sea->n_frequencies > 2000)
-        return lw_fail_key(err, LW_EINVAL, "sea_state.n_frequencies", "sea_state.n_frequencies = %d: must be in [1, 2000]",
-                       sea->n_frequencies);
+        return lw_fail_key(err, LW_EINVAL, "sea_state.n_frequencies",
+                           "sea_state.n_frequencies = %d: must be in [1, 2000]",
+                           sea->n_frequencies);
     if (sea->n_directions < 1 || sea->n_directions > 361)
-        return lw_fail_key(err, LW_EINVAL, "sea_state.n_directions", "sea_state.n_directions = %d: must be in [1, 361]",
-                       sea->n_directions);
+        return lw_fail_key(err, LW_EINVAL, "sea_state.n_directions",
+                           "sea_state.n_directions = %d: must be in [1, 361]",
+                           sea->n_directions);
     if (!(sea->f_min_over_fp > 0 && sea->f_min_over_fp < sea->f_max_over_fp &&
           sea->f_max_over_fp <= 20))
         return lw_fail_key(err, LW_EINVAL, "sea_state.f_min_over_fp",
-                       "sea_state.f_min_over_fp = %g, f_max_over_fp = %g: need 0 < min < max <= 20",
-                       sea->f_min_over_fp, sea->f_max_over_fp);
+                           "sea_state.f_min_over_fp = %g, f_max_over_fp = %g: need 0 < min < max <= 20",
+                           sea->f_min_over_fp, sea->f_max_over_fp);
     if (!(sea->spread_half_width_deg > 0 && sea->spread_half_width_deg <= 180))
         return lw_fail_key(err, LW_EINVAL, "sea_state.spread_half_width_deg",
-                       "sea_state.spread_half_width_deg = %g: must be in (0, 180]",
-                       sea->spread_half_width_deg);
+                           "sea_state.spread_half_width_deg = %g: must be in (0, 180]",
+                           sea->spread_half_width_deg);
     if (!(sea->long_wave_cutoff >= 0 && sea->long_wave_cutoff < 1))
-        return lw_fail_key(err, LW_EINVAL, "sea_state.long_wave_cutoff", "sea_state.long_wave_cutoff = %g: must be in [0, 1)",
-                       sea->long_wave_cutoff);
+        return lw_fail_key(err, LW_EINVAL, "sea_state.long_wave_cutoff",
+                           "sea_state.long_wave_cutoff = %g: must be in [0, 1)",
+                           sea->long_wave_cutoff);
     return LW_OK;
 }
 

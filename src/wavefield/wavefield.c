@@ -56,13 +56,16 @@ void lw_wavefield_params_defaults(lw_wavefield_params *p)
 static int check_water(const lw_water *w, lw_error *err)
 {
     if (!(w->depth > 0 && w->depth <= 1.0e4))
-        return lw_fail_key(err, LW_EINVAL, "water.depth", "water.depth = %g m: must be in (0, 10000]", w->depth);
+        return lw_fail_key(err, LW_EINVAL, "water.depth",
+                           "water.depth = %g m: must be in (0, 10000]", w->depth);
     if (!(w->gravity > 0 && w->gravity <= 100))
-        return lw_fail_key(err, LW_EINVAL, "water.gravity", "water.gravity = %g m/s^2: must be in (0, 100]",
-                       w->gravity);
+        return lw_fail_key(err, LW_EINVAL, "water.gravity",
+                           "water.gravity = %g m/s^2: must be in (0, 100]",
+                           w->gravity);
     if (!(w->density > 0 && w->density <= 2.0e4))
-        return lw_fail_key(err, LW_EINVAL, "water.density", "water.density = %g kg/m^3: must be in (0, 20000]",
-                       w->density);
+        return lw_fail_key(err, LW_EINVAL, "water.density",
+                           "water.density = %g kg/m^3: must be in (0, 20000]",
+                           w->density);
     return LW_OK;
 }
 
@@ -72,39 +75,42 @@ static int check_breakwater(const lw_breakwater *b, double depth, int defer_tran
                             lw_error *err)
 {
     if (!(b->length > 0 && b->length <= 1.0e5))
-        return lw_fail_key(err, LW_EINVAL, "breakwater.length", "breakwater.length = %g m: must be in (0, 100000]",
-                       b->length);
+        return lw_fail_key(err, LW_EINVAL, "breakwater.length",
+                           "breakwater.length = %g m: must be in (0, 100000]",
+                           b->length);
     if (!(b->distance_from_coast > 0 && b->distance_from_coast <= 1.0e5))
         return lw_fail_key(err, LW_EINVAL, "breakwater.distance_from_coast",
-                       "breakwater.distance_from_coast = %g m: must be in (0, 100000]",
-                       b->distance_from_coast);
+                           "breakwater.distance_from_coast = %g m: must be in (0, 100000]",
+                           b->distance_from_coast);
     if (b->type != LW_BREAKWATER_RUBBLE_MOUND && b->type != LW_BREAKWATER_IMPERMEABLE &&
         b->type != LW_BREAKWATER_FLOATING)
         return lw_fail_key(err, LW_EINVAL, "breakwater.type",
-                       "breakwater.type = %d: must be rubble_mound, impermeable or floating",
-                       (int)b->type);
+                           "breakwater.type = %d: must be rubble_mound, impermeable or floating",
+                           (int)b->type);
     if (!(b->reflection >= 0 && b->reflection <= 1))
-        return lw_fail_key(err, LW_EINVAL, "breakwater.reflection", "breakwater.reflection = %g: must be in [0, 1]",
-                       b->reflection);
+        return lw_fail_key(err, LW_EINVAL, "breakwater.reflection",
+                           "breakwater.reflection = %g: must be in [0, 1]",
+                           b->reflection);
     if (b->type == LW_BREAKWATER_FLOATING) {
         if (!b->floating_transmission && !defer_transmission)
             return lw_fail_key(err, LW_EINVAL, "breakwater.type",
-                           "breakwater.type = floating: needs a transmission T(omega) "
-                           "(hydrodynamic section and mooring, or a table)");
+                               "breakwater.type = floating: needs a transmission T(omega) "
+                               "(hydrodynamic section and mooring, or a table)");
         return LW_OK;
     }
     if (!(b->crest_height > -depth && b->crest_height <= 100))
         return lw_fail_key(err, LW_EINVAL, "breakwater.crest_height",
-                       "breakwater.crest_height = %g m: must be in (-depth, 100] = (%g, 100]",
-                       b->crest_height, -depth);
+                           "breakwater.crest_height = %g m: must be in (-depth, 100] = (%g, 100]",
+                           b->crest_height, -depth);
     if (!(b->crest_width > 0 && b->crest_width <= 1000))
-        return lw_fail_key(err, LW_EINVAL, "breakwater.crest_width", "breakwater.crest_width = %g m: must be in (0, 1000]",
-                       b->crest_width);
+        return lw_fail_key(err, LW_EINVAL, "breakwater.crest_width",
+                           "breakwater.crest_width = %g m: must be in (0, 1000]",
+                           b->crest_width);
     if (!(b->seaward_slope > 0 && b->seaward_slope <= 10))
         return lw_fail_key(err, LW_EINVAL, "breakwater.seaward_slope",
-                       "breakwater.seaward_slope = %g: must be tan(alpha) in (0, 10] "
-                       "(a 1:1.5 slope is 0.6667)",
-                       b->seaward_slope);
+                           "breakwater.seaward_slope = %g: must be tan(alpha) in (0, 10] "
+                           "(a 1:1.5 slope is 0.6667)",
+                           b->seaward_slope);
     return LW_OK;
 }
 
@@ -112,17 +118,19 @@ static int check_coast(const lw_coast *c, lw_error *err)
 {
     if (c->type == LW_COAST_GIVEN) {
         if (!(c->reflection >= 0 && c->reflection <= 1))
-            return lw_fail_key(err, LW_EINVAL, "coast.reflection", "coast.reflection = %g: must be in [0, 1]",
-                           c->reflection);
+            return lw_fail_key(err, LW_EINVAL, "coast.reflection",
+                               "coast.reflection = %g: must be in [0, 1]",
+                               c->reflection);
         return LW_OK;
     }
     if (c->type != LW_COAST_BEACH && c->type != LW_COAST_ROCKY && c->type != LW_COAST_SMOOTH)
-        return lw_fail_key(err, LW_EINVAL, "coast.type", "coast.type = %d: must be beach, rocky, smooth or given",
-                       (int)c->type);
+        return lw_fail_key(err, LW_EINVAL, "coast.type",
+                           "coast.type = %d: must be beach, rocky, smooth or given",
+                           (int)c->type);
     if (!(c->slope > 0 && c->slope <= 10))
         return lw_fail_key(err, LW_EINVAL, "coast.slope",
-                       "coast.slope = %g: must be tan(beta) in (0, 10] (a 1:40 slope is 0.025)",
-                       c->slope);
+                           "coast.slope = %g: must be tan(beta) in (0, 10] (a 1:40 slope is 0.025)",
+                           c->slope);
     return LW_OK;
 }
 
@@ -152,17 +160,19 @@ int lw_wavefield_params_check(const lw_wavefield_params *p, unsigned flags, lw_e
     LW_TRY(check_coast(&p->coast, err));
     const lw_regular_waves *r = &p->regular;
     if (r->n_periods < 0 || r->n_directions < 0)
-        return lw_fail_key(err, LW_EINVAL, "regular", "regular: negative list sizes (%d periods, %d directions)",
-                       r->n_periods, r->n_directions);
+        return lw_fail_key(err, LW_EINVAL, "regular",
+                           "regular: negative list sizes (%d periods, %d directions)",
+                           r->n_periods, r->n_directions);
     if (r->n_periods > 0) {
         if (!r->periods_s || !r->directions_deg || r->n_directions < 1)
             return lw_fail_key(err, LW_EINVAL, "regular.directions_deg",
-                           "regular.directions_deg: at least one direction is needed with "
-                           "%d periods",
-                           r->n_periods);
+                               "regular.directions_deg: at least one direction is needed with "
+                               "%d periods",
+                               r->n_periods);
         if (!(r->height > 0 && r->height < 30))
-            return lw_fail_key(err, LW_EINVAL, "regular.height", "regular.height = %g m: must be in (0, 30)",
-                           r->height);
+            return lw_fail_key(err, LW_EINVAL, "regular.height",
+                               "regular.height = %g m: must be in (0, 30)",
+                               r->height);
         for (int i = 0; i < r->n_periods; ++i)
             if (!(r->periods_s[i] >= 0.5 && r->periods_s[i] <= 1000)) {
                 char entry[64];
@@ -176,7 +186,8 @@ int lw_wavefield_params_check(const lw_wavefield_params *p, unsigned flags, lw_e
     if (p->has_sea_state)
         LW_TRY(lw_sea_state_validate(&p->sea_state, err));
     if (p->n_probes < 0 || (p->n_probes > 0 && !p->probes))
-        return lw_fail_key(err, LW_EINVAL, "probes", "probes: %d probes given without data", p->n_probes);
+        return lw_fail_key(err, LW_EINVAL, "probes",
+                           "probes: %d probes given without data", p->n_probes);
     for (int i = 0; i < p->n_probes; ++i) {
         const lw_probe *pr = &p->probes[i];
         char key[64];
@@ -205,18 +216,19 @@ int lw_wavefield_params_check(const lw_wavefield_params *p, unsigned flags, lw_e
     if (p->has_map) {
         const lw_map_grid *m = &p->map;
         if (m->nx < 1 || m->nx > 2000 || m->ny < 1 || m->ny > 2000)
-            return lw_fail_key(err, LW_EINVAL, "map.nx", "map.nx = %d, map.ny = %d: each must be in [1, 2000]",
-                           m->nx, m->ny);
+            return lw_fail_key(err, LW_EINVAL, "map.nx",
+                               "map.nx = %d, map.ny = %d: each must be in [1, 2000]",
+                               m->nx, m->ny);
         if (!(m->x_min <= m->x_max) || !isfinite(m->x_min) || !isfinite(m->x_max) ||
             (m->nx > 1 && !(m->x_min < m->x_max)))
             return lw_fail_key(err, LW_EINVAL, "map.x_min",
-                           "map.x_min = %g, map.x_max = %g m: need x_min < x_max (or equal with nx = 1)",
-                           m->x_min, m->x_max);
+                               "map.x_min = %g, map.x_max = %g m: need x_min < x_max (or equal with nx = 1)",
+                               m->x_min, m->x_max);
         if (!(m->y_min >= 0 && m->y_min <= m->y_max && m->y_max <= 1.0e6) ||
             (m->ny > 1 && !(m->y_min < m->y_max)))
             return lw_fail_key(err, LW_EINVAL, "map.y_min",
-                           "map.y_min = %g, map.y_max = %g m: need 0 <= y_min < y_max <= 1e6",
-                           m->y_min, m->y_max);
+                               "map.y_min = %g, map.y_max = %g m: need 0 <= y_min < y_max <= 1e6",
+                               m->y_min, m->y_max);
     }
     return LW_OK;
 }
