@@ -472,7 +472,7 @@ int lw_analysis_eval_batch(lw_analysis *a, const double *omega, int n, lw_hydro_
         return LW_OK;
     if (with_field)
         LW_TRY(scratch_fields(a, err));
-    /* the frequencies not yet known (each once), solved together on the plan's threads */
+    /* the frequencies not yet known (each once), solved together on the analysis' sweep threads (fem.threads) */
     double *todo = lw_malloc((size_t)n * sizeof *todo);
     lw_hydro_point *hp = lw_malloc((size_t)n * sizeof *hp);
     long *at = lw_malloc((size_t)n * sizeof *at);
