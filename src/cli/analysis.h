@@ -32,7 +32,8 @@ int lw_analysis_sweep(lw_analysis *a, const double *omega, int n, lw_hydro_point
  * is copied, not solved (the same values bit for bit: the solve is deterministic).  The batch
  * solves the frequencies not yet known together on the analysis' sweep threads (fem.threads,
  * each with its own workspace); with_field also keeps the body field of each (FEM only;
- * LW_ENOTSUP from lw_body_field_create otherwise).  out may be NULL (only remember them).  Not for concurrent use on one analysis. */
+ * LW_ENOTSUP from lw_body_field_create otherwise).  out may be NULL (only remember them).
+ * Not for concurrent use on one analysis. */
 int lw_analysis_eval_batch(lw_analysis *a, const double *omega, int n, lw_hydro_point *out,
                            int with_field, lw_progress_fn progress, void *progress_user,
                            lw_error *err);
