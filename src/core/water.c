@@ -3,6 +3,7 @@
 
 #include <math.h>
 #include <stddef.h>
+#include <stdio.h>
 
 const char *lw_water_check(const lw_water *w, lw_water_fault *fault)
 {
@@ -25,6 +26,8 @@ int lw_water_validate(const lw_water *w, lw_error *err)
     lw_water_fault f;
     if (!lw_water_check(w, &f))
         return LW_OK;
-    return lw_fail(err, LW_EINVAL, "water.%s = %g %s: must be in (0, %g]", f.name, f.value, f.unit,
-                   f.max);
+    char key[32];
+    snprintf(key, sizeof key, "water.%s", f.name);
+    return lw_fail_key(err, LW_EINVAL, key, "water.%s = %g %s: must be in (0, %g]", f.name, f.value,
+                       f.unit, f.max);
 }

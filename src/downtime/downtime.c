@@ -9,6 +9,7 @@
 #include <time.h>
 
 #include "lw_alloc.h"
+#include "lw_runner.h"
 #include "spectrum.h"
 
 const char *const lw_dt_criterion_names[LW_DT_MAX_CRITERIA] = {
@@ -62,8 +63,8 @@ void lw_downtime_params_defaults(lw_downtime_params *p)
 #define RANGE(key, v, lo, hi)                                                                 \
     do {                                                                                      \
         if (!((v) >= (lo) && (v) <= (hi)))                                                    \
-            return lw_fail(err, LW_EINVAL, "%s = %g: must be in [%g, %g]", key, (double)(v),  \
-                           (double)(lo), (double)(hi));                                       \
+            return lw_fail_key(err, LW_EINVAL, key, "%s = %g: must be in [%g, %g]", key,      \
+                               (double)(v), (double)(lo), (double)(hi));                      \
     } while (0)
 
 int lw_downtime_params_validate(const lw_downtime_params *p, lw_error *err)
@@ -82,9 +83,12 @@ int lw_downtime_params_validate(const lw_downtime_params *p, lw_error *err)
     RANGE("downtime.loads.wire_mbl", p->wire_mbl, 0.0, 1e9);
     RANGE("downtime.loads.fender_rated_reaction", p->fender_rated_reaction, 0.0, 1e9);
     for (int m = 0; m < LW_DT_N_MOTIONS; ++m)
-        if (p->motions.has[m] && !(p->motions.limit[m] > 0 && isfinite(p->motions.limit[m])))
-            return lw_fail(err, LW_EINVAL, "downtime.limits.%s = %g: must be > 0",
-                           lw_dt_motion_names[m], p->motions.limit[m]);
+        if (p->motions.has[m] && !(p->motions.limit[m] > 0 && isfinite(p->motions.limit[m]))) {
+            char key[64];
+            snprintf(key, sizeof key, "downtime.limits.%s", lw_dt_motion_names[m]);
+            return lw_fail_key(err, LW_EINVAL, key, "%s = %g: must be > 0", key,
+                               p->motions.limit[m]);
+        }
     return LW_OK;
 }
 
@@ -272,30 +276,20 @@ typedef struct run_job {
     double K[3][3];
     lw_downtime_result *r;
     surface_node *nodes; /* [((layout * n_dir + dir) * n_hs_nodes + hs) * n_nodes + tp] */
-    pthread_mutex_t lock;
-    int next, total, status;
-    lw_error err;
+    lw_terminal_params *params; /* one per runner worker (its own copy to set the sea in) */
+    pthread_mutex_t lock;       /* guards the run count */
+    int total;
 } run_job;
 
-static void *run_worker(void *arg)
+/* one terminal run of the surface (lw_runner_item_fn) on worker t */
+static int run_item(void *user, int t, long item, lw_error *err)
 {
-    run_job *job = arg;
-    lw_terminal_params *p = lw_malloc(sizeof *p);
-    if (!p) {
-        pthread_mutex_lock(&job->lock);
-        if (job->status >= 0)
-            job->status = lw_fail(&job->err, LW_ENOMEM, "downtime: out of memory");
-        pthread_mutex_unlock(&job->lock);
-        return NULL;
-    }
+    run_job *job = user;
+    lw_terminal_params *p = &job->params[t];
     const lw_downtime_result *r = job->r;
     double spec[3 * LW_TERMINAL_N_SPECTRUM];
-    for (;;) {
-        pthread_mutex_lock(&job->lock);
-        int idx = job->status < 0 ? job->total : job->next++;
-        pthread_mutex_unlock(&job->lock);
-        if (idx >= job->total)
-            break;
+    const int idx = (int)item;
+    {
         int node = idx % r->n_nodes, hs_node = (idx / r->n_nodes) % r->n_hs_nodes;
         int dir = (idx / (r->n_nodes * r->n_hs_nodes)) % r->n_directions;
         int lay = idx / (r->n_nodes * r->n_hs_nodes * r->n_directions);
@@ -305,10 +299,8 @@ static void *run_worker(void *arg)
         const lw_dt_layout *L = &r->layouts[lay];
         double alpha = -r->directions_deg[dir]; /* the seed's angle (terminal.h) */
         lw_terminal_row row;
-        lw_error err;
-        lw_error_clear(&err);
         int st = lw_terminal_layout(p, job->hull, (const double (*)[3])job->K, L->length,
-                                    L->crest, &L->shore, alpha, &row, spec, &err);
+                                    L->crest, &L->shore, alpha, &row, spec, err);
         surface_node sn;
         memset(&sn, 0, sizeof sn);
         if (st >= 0) {
@@ -341,22 +333,18 @@ static void *run_worker(void *arg)
             sn.tzlf[LW_DT_HEAVE] = sn.tzlf[LW_DT_ROLL] = sn.tzlf[LW_DT_PITCH] = sn.tzlf[LW_DT_SWAY];
             sn.flags = row.flags;
         }
-        pthread_mutex_lock(&job->lock);
-        if (st < 0 && job->status >= 0) {
-            job->status = st;
-            job->err = err;
-            lw_error_prefix(&job->err, "downtime: terminal run for L_b %g m, R_c %g m, direction "
+        if (st < 0) {
+            lw_error_prefix(err, "downtime: terminal run for L_b %g m, R_c %g m, direction "
                             "%g deg, H_s %g m, T_p %g s: ", L->length, L->crest,
                             r->directions_deg[dir], r->nodes_hs[hs_node], r->nodes_tp[node]);
-        } else if (st >= 0)
-            job->nodes[idx] = sn;
-        int done = ++job->r->terminal_runs;
+            lw_error_set_key(err, "downtime");
+        } else
+            job->nodes[idx] = sn; /* its own entry */
+        pthread_mutex_lock(&job->lock);
+        ++job->r->terminal_runs;
         pthread_mutex_unlock(&job->lock);
-        if (job->dp->progress)
-            job->dp->progress(job->dp->progress_user, done, job->total);
+        return st;
     }
-    lw_free(p);
-    return NULL;
 }
 
 static double now_s(void)
@@ -726,7 +714,7 @@ int lw_downtime_run(const lw_terminal_params *tp_in, const lw_downtime_params *d
         return lw_fail(err, LW_EINVAL, "%s: no climate rows", climate->source);
     lw_terminal_params *tp = lw_malloc(sizeof *tp);
     if (!tp)
-        return lw_fail(err, LW_ENOMEM, "downtime: out of memory");
+        return lw_fail_key(err, LW_ENOMEM, "downtime", "downtime: out of memory");
     *tp = *tp_in;
     tp->sea.spectrum = dp->spectrum;
     tp->sea.gamma = dp->spectrum == LW_WF_SPECTRUM_JONSWAP ? dp->gamma : 1.0;
@@ -741,14 +729,14 @@ int lw_downtime_run(const lw_terminal_params *tp_in, const lw_downtime_params *d
         goto done;
     r = lw_calloc(1, sizeof *r);
     if (!r) {
-        status = lw_fail(err, LW_ENOMEM, "downtime: out of memory");
+        status = lw_fail_key(err, LW_ENOMEM, "downtime", "downtime: out of memory");
         goto done;
     }
     /* directions: the terminal takes waves toward the coast (seed angle 1..179 deg) */
     double tp_lo = INFINITY, tp_hi = -INFINITY;
     double *tps = lw_malloc((size_t)climate->n_rows * sizeof *tps);
     if (!tps) {
-        status = lw_fail(err, LW_ENOMEM, "downtime: out of memory");
+        status = lw_fail_key(err, LW_ENOMEM, "downtime", "downtime: out of memory");
         goto done;
     }
     for (int i = 0; i < climate->n_rows; ++i) {
@@ -806,8 +794,9 @@ int lw_downtime_run(const lw_terminal_params *tp_in, const lw_downtime_params *d
     size_t n_surface = (size_t)r->n_layouts * r->n_directions * r->n_hs_nodes * r->n_nodes;
     nodes = lw_calloc(n_surface, sizeof *nodes);
     if (!r->layouts || !r->rows || !nodes) {
-        status = lw_fail(err, LW_ENOMEM, "downtime: out of memory (%d layouts x %d rows)",
-                         r->n_layouts, r->n_rows);
+        status = lw_fail_key(err, LW_ENOMEM, "downtime",
+                             "downtime: out of memory (%d layouts x %d rows)",
+                             r->n_layouts, r->n_rows);
         goto done;
     }
     for (int l = 0, idx = 0; l < tp->n_lengths; ++l)
@@ -850,27 +839,20 @@ int lw_downtime_run(const lw_terminal_params *tp_in, const lw_downtime_params *d
         if (status < 0)
             goto done;
     }
-    lw_error_clear(&job.err);
     pthread_mutex_init(&job.lock, NULL);
-    int nt = tp->threads > 0 ? tp->threads : 2;
-    if (nt > job.total)
-        nt = job.total;
-    pthread_t th[64];
-    int started = 0;
-    for (int t = 1; t < nt; ++t)
-        if (pthread_create(&th[started], NULL, run_worker, &job) == 0)
-            ++started;
-    run_worker(&job);
-    for (int t = 0; t < started; ++t)
-        pthread_join(th[t], NULL);
+    lw_runner_options ro = {.threads = tp->threads > 0 ? tp->threads : 2,
+                            .progress = dp->progress, .progress_user = dp->progress_user};
+    const int nw = lw_runner_workers(job.total, &ro);
+    job.params = lw_malloc((size_t)nw * sizeof *job.params);
+    if (!job.params)
+        status = lw_fail_key(err, LW_ENOMEM, "downtime", "downtime: out of memory");
+    else
+        status = lw_runner_for(job.total, run_item, &job, &ro, NULL, err);
+    lw_free(job.params);
     pthread_mutex_destroy(&job.lock);
     r->time_terminal = now_s() - t0;
-    if (job.status < 0) {
-        if (err)
-            *err = job.err;
-        status = job.status;
+    if (status < 0)
         goto done;
-    }
     /* every row of every layout */
     double t1 = now_s(), tz_ratio;
     status = wave_tz_ratio(tp, &tz_ratio, err);

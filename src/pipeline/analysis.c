@@ -7,7 +7,6 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "dense.h"
 #include "dispersion.h"
 #include "eigen.h"
 #include "hydro_fem.h"
@@ -24,7 +23,7 @@ typedef struct memo_entry {
     long field;
 } memo_entry;
 
-#define MAX_FIELD_THREADS 64
+#define MAX_FIELD_THREADS LW_RUNNER_MAX_THREADS
 
 struct lw_analysis {
     int method;
@@ -43,6 +42,10 @@ struct lw_analysis {
     int sweep_fields; /* lw_analysis_sweep keeps the body fields */
     lw_mesh *mesh;
     lw_hydro_plan *plan;
+    /* the FEM sweeps' threads (fem.threads, 0 = all cores) and their workspaces, made with
+     * the plan: ws[0] also serves the single evaluations */
+    int threads;
+    lw_hydro_ws *ws[MAX_FIELD_THREADS];
     lw_eigen_ctx eigen;
     lw_eigen_workspace_ctx eigen_ws; /* one workspace for every evaluation of the run */
     lw_section_props section;
@@ -128,16 +131,16 @@ static int check_mesh_size(const lw_case *c, const lw_rect_mesh_params *p, doubl
     long limit = unknowns_limit(c, limit_text, sizeof limit_text);
     if (info.fits && info.nodes <= (double)limit)
         return LW_OK;
-    return lw_fail(err, LW_EINVAL,
-                   "frequencies: the top frequency %g Hz (shortest wavelength %.3g m, elements of "
-                   "%.3g m on the free surface) needs a mesh of about %.3g unknowns (%.0f x %.0f "
-                   "grid lines%s) and about %.3g GB; above %s. Lower the top frequency (were "
-                   "they typed in rad/s? %g rad/s is %.4g Hz)%s",
-                   max_hz, info.shortest_wavelength, info.free_surface_element, info.nodes,
-                   info.x_lines, info.z_lines,
-                   info.fits ? "" : ", beyond the mesher's 4000 per direction",
-                   info.nodes * BYTES_PER_UNKNOWN / 1e9, limit_text, max_hz,
-                   max_hz / (2.0 * M_PI), info.fits ? " or raise fem.max_unknowns" : "");
+    return lw_fail_key(err, LW_EINVAL, "frequencies",
+                       "frequencies: the top frequency %g Hz (shortest wavelength %.3g m, elements of "
+                       "%.3g m on the free surface) needs a mesh of about %.3g unknowns (%.0f x %.0f "
+                       "grid lines%s) and about %.3g GB; above %s. Lower the top frequency (were "
+                       "they typed in rad/s? %g rad/s is %.4g Hz)%s",
+                       max_hz, info.shortest_wavelength, info.free_surface_element, info.nodes,
+                       info.x_lines, info.z_lines,
+                       info.fits ? "" : ", beyond the mesher's 4000 per direction",
+                       info.nodes * BYTES_PER_UNKNOWN / 1e9, limit_text, max_hz,
+                       max_hz / (2.0 * M_PI), info.fits ? " or raise fem.max_unknowns" : "");
 }
 /* The highest frequency the mesh resolves: the mesher's rule (mesh_gen.c, PER_WAVELENGTH)
  * of 8 quadratic elements per wavelength along the free surface, applied to the longest
@@ -187,8 +190,8 @@ int lw_analysis_create(lw_analysis **out, const lw_case *c, double max_hz, long 
         }
         /* the structured solve's BLAS calls are small (N x 9 triangular solves, N x 8
          * products): BLAS threads would only spin-wait between them (twice the CPU time of a
-         * solve on the loaded 2-core machine, bench-eigen-motion) */
-        lw_dense_single_threaded_blas();
+         * solve on the loaded 2-core machine, bench-eigen-motion), so hosts keep BLAS to one
+         * thread (lw_dense_single_threaded_blas, hydro_fem.h; the CLI's main does) */
         a->eigen_ws.progress = lw_progress_count_tty;
         a->eigen_ws.progress_user = (void *)"matched eigenfunction solves";
         int m = c->eigen_modes ? c->eigen_modes
@@ -229,10 +232,13 @@ int lw_analysis_create(lw_analysis **out, const lw_case *c, double max_hz, long 
     if (st == LW_OK)
         a->valid_max_omega = mesh_resolved_omega(a->mesh, &c->water);
     if (st == LW_OK) {
+        a->threads = c->fem.threads > 0 ? c->fem.threads : lw_runner_cores();
+        if (a->threads > MAX_FIELD_THREADS)
+            a->threads = MAX_FIELD_THREADS;
         lw_fem_options opt = {
             .radiation = c->fem.radiation == 1 ? LW_RADIATION_DAMPER : LW_RADIATION_DTN,
             .n_evanescent = c->fem.evanescent_modes,
-            .threads = c->fem.threads,
+            .threads = a->threads,
             .solver = LW_FEM_SOLVER_CONDENSED,
             .setup_progress = lw_progress_tty,
             .setup_progress_user = (void *)"FEM set-up: condensing the interior",
@@ -244,6 +250,8 @@ int lw_analysis_create(lw_analysis **out, const lw_case *c, double max_hz, long 
         a->sparse = opt.solver == LW_FEM_SOLVER_SPARSE;
         st = lw_hydro_plan_create(&a->plan, a->mesh, &c->water, c->rotation_x, c->rotation_z,
                                   &opt, err);
+        for (int t = 0; st == LW_OK && t < a->threads; ++t)
+            st = lw_hydro_ws_create(a->plan, &a->ws[t], err);
     }
     if (st < 0) {
         lw_analysis_free(&a);
@@ -269,6 +277,8 @@ void lw_analysis_free(lw_analysis **a)
     lw_free((*a)->pool);
     for (int t = 0; t < (*a)->n_scratch; ++t)
         lw_body_field_free(&(*a)->scratch[t]);
+    for (int t = 0; t < MAX_FIELD_THREADS; ++t)
+        lw_hydro_ws_free(&(*a)->ws[t]);
     lw_hydro_plan_free(&(*a)->plan);
     lw_mesh_free(&(*a)->mesh);
     if ((*a)->eigen_ws.workspace && (*a)->eigen_ws.evaluations > 0)
@@ -401,9 +411,7 @@ static int scratch_fields(lw_analysis *a, lw_error *err)
         return LW_OK;
     if (!a->plan)
         return lw_fail(err, LW_ENOTSUP, "body field: the eigenfunction method has none");
-    int nt = lw_hydro_plan_threads(a->plan);
-    if (nt > MAX_FIELD_THREADS)
-        nt = MAX_FIELD_THREADS;
+    int nt = a->threads;
     for (int t = 0; t < nt; ++t) {
         int st = lw_body_field_create(a->plan, &a->scratch[t], err);
         if (st < 0) {
@@ -422,7 +430,7 @@ static int solve_one(lw_analysis *a, double omega, lw_hydro_point *out, lw_error
     a->solved++;
     if (a->method == LW_METHOD_EIGENFUNCTION)
         return lw_eigen_workspace_eval(&a->eigen_ws, omega, out, err);
-    return lw_hydro_plan_execute(a->plan, omega, out, err);
+    return lw_hydro_execute(a->plan, a->ws[0], omega, out, err);
 }
 
 static int memo_eval(void *ctx, double omega, lw_hydro_point *out, lw_error *err)
@@ -462,7 +470,7 @@ int lw_analysis_eval_batch(lw_analysis *a, const double *omega, int n, lw_hydro_
         return LW_OK;
     if (with_field)
         LW_TRY(scratch_fields(a, err));
-    /* the frequencies not yet known (each once), solved together on the plan's threads */
+    /* the frequencies not yet known (each once), solved together on the analysis' sweep threads (fem.threads) */
     double *todo = lw_malloc((size_t)n * sizeof *todo);
     lw_hydro_point *hp = lw_malloc((size_t)n * sizeof *hp);
     long *at = lw_malloc((size_t)n * sizeof *at);
@@ -503,12 +511,16 @@ int lw_analysis_eval_batch(lw_analysis *a, const double *omega, int n, lw_hydro_
             for (int i = 0; i < m; ++i)
                 at[i] = a->pool_n + (long)i * a->field_len;
             field_job job = {a, at};
-            st = lw_hydro_sweep_fields(a->plan, todo, m, hp, a->scratch, keep_field, &job, progress,
-                                       progress_user, err);
+            lw_hydro_sweep_options so = {.threads = a->threads, .progress = progress,
+                                         .progress_user = progress_user, .ws = a->ws};
+            st = lw_hydro_sweep_fields(a->plan, todo, m, hp, a->scratch, keep_field, &job, &so,
+                                       err);
             if (st == LW_OK)
                 a->pool_n += (long)m * a->field_len;
         } else {
-            st = lw_hydro_sweep(a->plan, todo, m, hp, progress, progress_user, err);
+            lw_hydro_sweep_options so = {.threads = a->threads, .progress = progress,
+                                         .progress_user = progress_user, .ws = a->ws};
+            st = lw_hydro_sweep(a->plan, todo, m, hp, &so, err);
         }
         for (int i = 0; i < m && st == LW_OK; ++i) {
             int e = memo_put(a, todo[i], &hp[i]);

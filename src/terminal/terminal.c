@@ -53,6 +53,7 @@
 #include "linearisation.h"
 #include "lw_alloc.h"
 #include "water.h"
+#include "lw_runner.h"
 #include "roll_damping.h"
 #include "setdown.h"
 #include "spectrum.h"
@@ -131,10 +132,25 @@ void lw_terminal_params_defaults(lw_terminal_params *p)
 #define RANGE_AT(key, v, lo, hi)                                                             \
     do {                                                                                     \
         if (!((v) >= (lo) && (v) <= (hi)))                                                   \
-            return lw_fail(err, LW_EINVAL, "%s = %g: must be in [%g, %g]", key, (double)(v), \
-                           (double)(lo), (double)(hi));                                      \
+            return lw_fail_key(err, LW_EINVAL, key, "%s = %g: must be in [%g, %g]", key,     \
+                               (double)(v), (double)(lo), (double)(hi));                     \
     } while (0)
 #define RANGE(key, v, lo, hi) RANGE_AT("terminal." key, v, lo, hi)
+/* the entry count of a list: the error is about the list's key */
+#define RANGE_COUNT(key, v, lo, hi)                                                          \
+    do {                                                                                     \
+        if (!((v) >= (lo) && (v) <= (hi)))                                                   \
+            return lw_fail_key(err, LW_EINVAL, "terminal." key,                              \
+                               "terminal." key " (count) = %g: must be in [%g, %g]",          \
+                               (double)(v), (double)(lo), (double)(hi));                     \
+    } while (0)
+
+/* "terminal.ship.offsets[i].field" into buf */
+static const char *key_of(char *buf, size_t size, int i, const char *field)
+{
+    snprintf(buf, size, "terminal.ship.offsets[%d].%s", i, field);
+    return buf;
+}
 
 int lw_terminal_params_validate(const lw_terminal_params *p, lw_error *err)
 {
@@ -147,8 +163,9 @@ int lw_terminal_params_validate(const lw_terminal_params *p, lw_error *err)
     RANGE_AT("breakwater.crest_width", p->breakwater.crest_width, 0.1, 1000.0);
     RANGE_AT("breakwater.seaward_slope", p->breakwater.seaward_slope, 0.01, 10.0);
     if (p->breakwater.type != LW_BREAKWATER_RUBBLE_MOUND && p->breakwater.type != LW_BREAKWATER_IMPERMEABLE)
-        return lw_fail(err, LW_EINVAL, "terminal.breakwater.type = %d: must be rubble_mound (0) or "
-                       "impermeable (1)", (int)p->breakwater.type);
+        return lw_fail_key(err, LW_EINVAL, "terminal.breakwater.type",
+                           "terminal.breakwater.type = %d: must be rubble_mound (0) or "
+                           "impermeable (1)", (int)p->breakwater.type);
     const lw_terminal_ship *s = &p->ship;
     RANGE("ship.length_pp", s->length_pp, 10.0, 600.0);
     RANGE("ship.beam", s->beam, 1.0, 100.0);
@@ -166,26 +183,33 @@ int lw_terminal_params_validate(const lw_terminal_params *p, lw_error *err)
     RANGE("ship.bilge_keel_length", s->bilge_keel_length, 0.0, 1.0);
     if (p->radiation_model != LW_TERMINAL_RADIATION_HASKIND_3D &&
         p->radiation_model != LW_TERMINAL_RADIATION_STRIP)
-        return lw_fail(err, LW_EINVAL, "terminal.radiation_damping = %d: must be haskind_3d or strip",
-                       p->radiation_model);
+        return lw_fail_key(err, LW_EINVAL, "terminal.radiation_damping",
+                           "terminal.radiation_damping = %d: must be haskind_3d or strip",
+                           p->radiation_model);
     if (s->n_offsets == 1 || s->n_offsets > LW_TERMINAL_MAX_OFFSETS || s->n_offsets < 0)
-        return lw_fail(err, LW_EINVAL, "terminal.ship.offsets: %d stations (must be 0 or 2..%d)",
-                       s->n_offsets, LW_TERMINAL_MAX_OFFSETS);
+        return lw_fail_key(err, LW_EINVAL, "terminal.ship.offsets",
+                           "terminal.ship.offsets: %d stations (must be 0 or 2..%d)",
+                           s->n_offsets, LW_TERMINAL_MAX_OFFSETS);
     if (s->n_offsets == 0 && (s->n_strips < 4 || s->n_strips > 200))
-        return lw_fail(err, LW_EINVAL, "terminal.ship.strips = %d: must be in [4, 200]", s->n_strips);
+        return lw_fail_key(err, LW_EINVAL, "terminal.ship.strips",
+                           "terminal.ship.strips = %d: must be in [4, 200]", s->n_strips);
     for (int i = 0; i < s->n_offsets; ++i) {
         const double *o = s->offsets[i];
+        char key[80];
         if (i > 0 && !(o[0] > s->offsets[i - 1][0]))
-            return lw_fail(err, LW_EINVAL, "terminal.ship.offsets[%d].x = %g m: must exceed the "
-                           "previous station's %g m", i, o[0], s->offsets[i - 1][0]);
+            return lw_fail_key(err, LW_EINVAL, key_of(key, sizeof key, i, "x"),
+                               "%s = %g m: must exceed the previous station's %g m", key, o[0],
+                               s->offsets[i - 1][0]);
         if (!(o[1] > 0 && o[1] <= 100))
-            return lw_fail(err, LW_EINVAL, "terminal.ship.offsets[%d].beam = %g m: must be in (0, 100]", i, o[1]);
+            return lw_fail_key(err, LW_EINVAL, key_of(key, sizeof key, i, "beam"),
+                               "%s = %g m: must be in (0, 100]", key, o[1]);
         if (!(o[2] > 0 && o[2] < p->water.depth))
-            return lw_fail(err, LW_EINVAL, "terminal.ship.offsets[%d].draft = %g m: must be in (0, %g)",
-                           i, o[2], p->water.depth);
+            return lw_fail_key(err, LW_EINVAL, key_of(key, sizeof key, i, "draft"),
+                               "%s = %g m: must be in (0, %g)", key, o[2], p->water.depth);
         if (!(o[3] >= 0 && o[3] < fmin(0.5 * o[1], o[2])))
-            return lw_fail(err, LW_EINVAL, "terminal.ship.offsets[%d].bilge_radius = %g m: must be in "
-                           "[0, %g)", i, o[3], fmin(0.5 * o[1], o[2]));
+            return lw_fail_key(err, LW_EINVAL, key_of(key, sizeof key, i, "bilge_radius"),
+                               "%s = %g m: must be in [0, %g)", key, o[3],
+                               fmin(0.5 * o[1], o[2]));
     }
     const lw_terminal_mooring_params *m = &p->mooring;
     RANGE("mooring.pretension", m->pretension, 1e3, 0.5 * m->tail_mbl);
@@ -215,10 +239,10 @@ int lw_terminal_params_validate(const lw_terminal_params *p, lw_error *err)
     RANGE("transfer.from_hz", p->transfer_f_min, 1e-4, p->transfer_f_max);
     RANGE("transfer.to_hz", p->transfer_f_max, 1e-4, 5.0);
     RANGE("transfer.direction_deg", p->transfer_direction_deg, 1.0, 179.0);
-    RANGE("study.breakwater_lengths (count)", p->n_lengths, 1, LW_TERMINAL_MAX_LIST);
-    RANGE("study.crest_heights (count)", p->n_crests, 1, LW_TERMINAL_MAX_LIST);
-    RANGE("study.shores (count)", p->n_shores, 1, LW_TERMINAL_MAX_LIST);
-    RANGE("study.directions_deg (count)", p->n_directions, 1, LW_TERMINAL_MAX_LIST);
+    RANGE_COUNT("study.breakwater_lengths", p->n_lengths, 1, LW_TERMINAL_MAX_LIST);
+    RANGE_COUNT("study.crest_heights", p->n_crests, 1, LW_TERMINAL_MAX_LIST);
+    RANGE_COUNT("study.shores", p->n_shores, 1, LW_TERMINAL_MAX_LIST);
+    RANGE_COUNT("study.directions_deg", p->n_directions, 1, LW_TERMINAL_MAX_LIST);
     for (int i = 0; i < p->n_lengths; ++i) {
         char key[80];
         snprintf(key, sizeof key, "terminal.study.breakwater_lengths[%d]", i);
@@ -1190,11 +1214,8 @@ typedef struct study_job {
     const lw_terminal_hull *hull;
     lw_terminal_result *r;
     double (*K)[3];
-    pthread_mutex_t lock;
-    int next, status;
+    pthread_mutex_t lock; /* guards the result rows */
     int chunks, n_items; /* work items: chunks per (length, direction) group x groups */
-    lw_error err;
-    double *spec_row; /* per-thread scratch is allocated by each worker */
 } study_job;
 
 static void row_layout(const lw_terminal_params *p, int idx, double *len, double *crest,
@@ -1259,27 +1280,12 @@ static int study_item(study_job *job, int item, double *spec, lw_error *err)
     return st;
 }
 
-static void *study_worker(void *arg)
+/* one work item on a runner worker (lw_runner_item_fn): its own wave field and scratch */
+static int study_runner_item(void *user, int thread, long item, lw_error *err)
 {
-    study_job *job = arg;
+    (void)thread;
     double spec[3 * LW_TERMINAL_N_SPECTRUM];
-    for (;;) {
-        pthread_mutex_lock(&job->lock);
-        int item = job->status < 0 ? job->n_items : job->next++;
-        pthread_mutex_unlock(&job->lock);
-        if (item >= job->n_items)
-            break;
-        lw_error err;
-        lw_error_clear(&err);
-        int st = study_item(job, item, spec, &err);
-        pthread_mutex_lock(&job->lock);
-        if (st < 0 && job->status >= 0) {
-            job->status = st;
-            job->err = err;
-        }
-        pthread_mutex_unlock(&job->lock);
-    }
-    return NULL;
+    return study_item(user, (int)item, spec, err);
 }
 
 static double now_s(void)
@@ -1404,8 +1410,7 @@ int lw_terminal_run(const lw_terminal_params *p, lw_terminal_result **result, lw
         goto fail;
     }
     double t1 = now_s();
-    study_job job = {.p = p, .hull = hull, .r = r, .K = r->stiffness, .next = 0, .status = 0};
-    lw_error_clear(&job.err);
+    study_job job = {.p = p, .hull = hull, .r = r, .K = r->stiffness};
     pthread_mutex_init(&job.lock, NULL);
     int nt = p->threads > 0 ? p->threads : 2;
     if (nt > r->n_rows)
@@ -1415,22 +1420,12 @@ int lw_terminal_run(const lw_terminal_params *p, lw_terminal_result **result, lw
     int n_groups = p->n_lengths * p->n_directions, per_group = p->n_crests * p->n_shores;
     job.chunks = (n_groups % nt == 0 || n_groups >= 4 * nt) ? 1 : (nt < per_group ? nt : per_group);
     job.n_items = n_groups * job.chunks;
-    pthread_t th[64];
-    int started = 0;
-    for (int t = 1; t < nt; ++t)
-        if (pthread_create(&th[started], NULL, study_worker, &job) == 0)
-            ++started;
-    study_worker(&job);
-    for (int t = 0; t < started; ++t)
-        pthread_join(th[t], NULL);
+    lw_runner_options ro = {.threads = nt};
+    status = lw_runner_for(job.n_items, study_runner_item, &job, &ro, NULL, err);
     pthread_mutex_destroy(&job.lock);
     r->time_study = now_s() - t1;
-    if (job.status < 0) {
-        if (err)
-            *err = job.err;
-        status = job.status;
+    if (status < 0)
         goto fail;
-    }
     lw_free(F);
     lw_terminal_hull_free(&hull);
     *result = r;
