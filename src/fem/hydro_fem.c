@@ -44,6 +44,16 @@ typedef struct fem_workspace {
     double complex *da, *da_copy, *dwork, *dload, *dsol, *dbody;
     int *ipiv;
     int lwork;
+    /* condensed DtN system A = A_r + i U diag(d) U^T: A_r (factorised in place) and its copy,
+     * the propagating-mode columns U (n_kept x 2, one per side) and d, the Woodbury
+     * workspace, the refinement's residual and correction */
+    double *ra, *ra_copy, *rwork, *ulow, *lowwork;
+    double dlow[2];
+    int rlwork;
+    /* split (real parts, then imaginary parts) loads, solutions, residual and correction
+     * (n_kept x 8), body loads and body values (n_body x 8) */
+    double *gs, *xs, *rs, *cs, *fbs, *vs;
+    long n_fallback; /* frequencies solved with zsytrf after the real path's residual check */
     double t_system, t_factor, t_solve, t_post;
     long count;
 } fem_workspace;
@@ -105,6 +115,17 @@ static void workspace_free(fem_workspace *w)
     lw_free(w->dsol);
     lw_free(w->dbody);
     lw_free(w->ipiv);
+    lw_free(w->ra);
+    lw_free(w->ra_copy);
+    lw_free(w->rwork);
+    lw_free(w->ulow);
+    lw_free(w->lowwork);
+    lw_free(w->gs);
+    lw_free(w->xs);
+    lw_free(w->rs);
+    lw_free(w->cs);
+    lw_free(w->fbs);
+    lw_free(w->vs);
     memset(w, 0, sizeof *w);
 }
 
@@ -149,6 +170,24 @@ static int workspace_init(lw_hydro_plan *p, fem_workspace *w, lw_error *err)
     w->ipiv = lw_malloc(nk * sizeof *w->ipiv);
     w->dbody = lw_malloc(4 * (size_t)(p->cond->n_body ? p->cond->n_body : 1) * sizeof *w->dbody);
     if (!w->da || !w->da_copy || !w->dwork || !w->dload || !w->dsol || !w->ipiv || !w->dbody)
+        return lw_fail(err, LW_ENOMEM, "FEM plan workspace (kept system %zu): out of memory", nk);
+    if (p->opt.radiation != LW_RADIATION_DTN || p->opt.complex_factor)
+        return LW_OK;
+    w->rlwork = lw_dense_real_sym_lwork((int)nk);
+    w->ra = lw_malloc(nk * nk * sizeof *w->ra);
+    w->ra_copy = lw_malloc(nk * nk * sizeof *w->ra_copy);
+    w->rwork = lw_malloc((size_t)w->rlwork * sizeof *w->rwork);
+    w->ulow = lw_calloc(2 * nk, sizeof *w->ulow); /* the side nodes' entries set per frequency */
+    w->lowwork = lw_malloc((size_t)lw_dense_lowrank_work_size((int)nk, 4, 2) * sizeof *w->lowwork);
+    size_t nb = (size_t)(p->cond->n_body ? p->cond->n_body : 1);
+    w->gs = lw_malloc(8 * nk * sizeof *w->gs);
+    w->xs = lw_malloc(8 * nk * sizeof *w->xs);
+    w->rs = lw_malloc(8 * nk * sizeof *w->rs);
+    w->cs = lw_malloc(8 * nk * sizeof *w->cs);
+    w->fbs = lw_malloc(8 * nb * sizeof *w->fbs);
+    w->vs = lw_malloc(8 * nb * sizeof *w->vs);
+    if (!w->ra || !w->ra_copy || !w->rwork || !w->ulow || !w->lowwork || !w->gs || !w->xs ||
+        !w->rs || !w->cs || !w->fbs || !w->vs)
         return lw_fail(err, LW_ENOMEM, "FEM plan workspace (kept system %zu): out of memory", nk);
     return LW_OK;
 }
@@ -295,10 +334,12 @@ static void modal_projections(const lw_rad_side *side, int n_modes, double k, co
 /* Step 1 of a frequency: the matrix values into A (the dense kept system when cd is the
  * plan's condensation, else the sparse CSC values; A == NULL: no matrix), the DtN
  * coefficients and modal projections (w->kn, w->coef, w->bt), the diffraction load
- * rhs4[n] and the incident-wave force integrals incident[3]. */
+ * rhs4[n] and the incident-wave force integrals incident[3].  With A_real (condensed DtN
+ * plans; A is then unused) the kept system goes in as its real part A_r into A_real and
+ * the propagating mode's imaginary rank-2 term as w->ulow, w->dlow: A = A_r + i U d U^T. */
 static void frequency_terms(const lw_hydro_plan *p, fem_workspace *w, const lw_condensed *cd,
-                            double omega, double complex *A, double complex *rhs4,
-                            double complex incident[3])
+                            double omega, double complex *A, double *A_real,
+                            double complex *rhs4, double complex incident[3])
 {
     const lw_fem_system *sys = p->sys;
     const lw_pattern *pat = sys->pattern;
@@ -311,7 +352,12 @@ static void frequency_terms(const lw_hydro_plan *p, fem_workspace *w, const lw_c
     /* 1. matrix values: frequency-independent arrays combined (eqs. 24-27), into the
      * sparse values (CSC positions) or the dense kept system (column-major positions) */
     const int dtn = p->opt.radiation == LW_RADIATION_DTN;
-    if (!A) {
+    if (A_real) {
+        const long nk2 = (long)cd->n_kept * cd->n_kept;
+        memcpy(A_real, cd->schur, (size_t)nk2 * sizeof *A_real);
+        for (long q = 0; q < cd->n_fs; ++q)
+            A_real[cd->fs_pos[q]] -= nu * cd->fs_val[q];
+    } else if (!A) {
         /* post-processing only (lw_hydro_plan_postprocess): no matrix wanted */
     } else if (cd) {
         const long nk2 = (long)cd->n_kept * cd->n_kept;
@@ -340,12 +386,31 @@ static void frequency_terms(const lw_hydro_plan *p, fem_workspace *w, const lw_c
     for (int s = 0; s < 2; ++s) {
         const lw_rad_side *side = &sys->side[s];
         modal_projections(side, dtn ? M - 1 : 0, k, w->kn, h, w->bt[s], w->zval);
-        if (!dtn || !A)
+        if (!dtn || (!A && !A_real))
             continue;
         /* R_rs = sum_n coef_n b_n[r] b_n[s]: symmetric, rank N + 1 */
         int nr = side->n_nodes;
         const long *pos = cd ? cd->side_pos[s] : side->block_map;
         const double *bt = w->bt[s], *c = w->coef;
+        if (A_real) {
+            /* real part: the evanescent modes; imaginary part: c_0 b_0 b_0^T, column s of U */
+            const long nk = cd->n_kept;
+            w->dlow[s] = c[0];
+            for (int r = 0; r < nr; ++r) {
+                const double *br = bt + (size_t)r * M;
+                w->ulow[(size_t)nk * s + pos[(size_t)r * nr + r] % nk] = br[0];
+                for (int q = r; q < nr; ++q) {
+                    const double *bq = bt + (size_t)q * M;
+                    double re = 0;
+                    for (int m = 1; m < M; ++m)
+                        re += c[m] * br[m] * bq[m];
+                    A_real[pos[(size_t)r * nr + q]] += re;
+                    if (q != r)
+                        A_real[pos[(size_t)q * nr + r]] += re;
+                }
+            }
+            continue;
+        }
         for (int r = 0; r < nr; ++r) {
             const double *br = bt + (size_t)r * M;
             for (int q = r; q < nr; ++q) {
@@ -443,6 +508,46 @@ static void post_process(const lw_hydro_plan *p, const fem_workspace *w, double 
     out->energy_residual = R2 + T2 - 1.0;
 }
 
+/* The residual check of the real factorisation with the Woodbury update (relative
+ * residual ||A x - b|| / ||b||, the largest of the four condensed solves).  zsytrf leaves
+ * 2.5e-13 .. 5e-12 on the meshes of the tests and the default run.  Above
+ * LOWRANK_REFINE_ABOVE one step of iterative refinement; the solution is accepted at or
+ * below LOWRANK_RESIDUAL_TOL (a residual r means x solves A x = b - r exactly: the error is
+ * at most cond(A) times it, as for any solve that leaves that residual; the FEM health
+ * check warns at 1e-8).  A_r (the kept system without the propagating mode's radiation)
+ * can be near-singular at the frequencies of its own closed-basin modes, where A is not:
+ * there the residual is large and the frequency is solved again with zsytrf
+ * (w->n_fallback, lw_fem_plan_info.complex_fallbacks). */
+#define LOWRANK_REFINE_ABOVE 1e-11
+#define LOWRANK_RESIDUAL_TOL 1e-10
+
+/* Step 3 of a condensed DtN frequency: the four loads w->gs solved into w->xs (split) with
+ * the real factorisation of A_r (w->ra, copy in w->ra_copy) and the Woodbury update, one
+ * step of iterative refinement when the residual is above the bound.  1 when accepted
+ * (*residual set), 0 when the caller must solve with the complex factorisation. */
+static int lowrank_solve(fem_workspace *w, int nk, double *residual)
+{
+    const size_t nk2 = (size_t)nk * nk;
+    memcpy(w->ra_copy, w->ra, nk2 * sizeof *w->ra);
+    if (lw_dense_real_sym_factor(nk, w->ra, w->ipiv, w->rwork, w->rlwork, NULL) < 0 ||
+        lw_dense_lowrank_solve(nk, w->ra, w->ipiv, 2, w->ulow, w->dlow, 4, w->gs, w->xs,
+                               w->lowwork, NULL) < 0)
+        return 0;
+    double res = lw_dense_lowrank_residual(nk, w->ra_copy, 2, w->ulow, w->dlow, 4, w->xs, w->gs,
+                                           w->rs, w->lowwork);
+    if (!(res <= LOWRANK_REFINE_ABOVE)) {
+        if (lw_dense_lowrank_solve(nk, w->ra, w->ipiv, 2, w->ulow, w->dlow, 4, w->rs, w->cs,
+                                   w->lowwork, NULL) < 0)
+            return 0;
+        for (size_t q = 0; q < 8 * (size_t)nk; ++q)
+            w->xs[q] += w->cs[q];
+        res = lw_dense_lowrank_residual(nk, w->ra_copy, 2, w->ulow, w->dlow, 4, w->xs, w->gs,
+                                        NULL, w->lowwork);
+    }
+    *residual = res;
+    return res <= LOWRANK_RESIDUAL_TOL;
+}
+
 static int execute_ws(lw_hydro_plan *p, fem_workspace *w, double omega, lw_hydro_point *out,
                       lw_error *err)
 {
@@ -455,55 +560,128 @@ static int execute_ws(lw_hydro_plan *p, fem_workspace *w, double omega, lw_hydro
     double complex *A = cd ? w->da : w->values;
     double complex *rhs4 = w->rhs;
     double complex incident[3];
-    frequency_terms(p, w, cd, omega, A, rhs4, incident);
+    /* condensed DtN: the real part and the rank-2 propagating-mode term (lowrank_solve) */
+    const int low_rank = cd && p->opt.radiation == LW_RADIATION_DTN && !p->opt.complex_factor;
+    frequency_terms(p, w, cd, omega, A, low_rank ? w->ra : NULL, rhs4, incident);
     double t1 = now_s();
     double t2, t3, residual = 0;
     int status;
     if (cd) {
-        /* 2. dense factorisation of the kept system (a copy is kept for the residual) */
         const int nk = cd->n_kept;
         const size_t nk2 = (size_t)nk * nk;
-        memcpy(w->da_copy, A, nk2 * sizeof *A);
-        if ((status = lw_dense_sym_factor(nk, A, w->ipiv, w->dwork, w->lwork, err)) < 0)
-            return lw_error_prefix(err, "omega = %g rad/s: ", omega);
-        t2 = now_s();
-        /* 3. the four loads, condensed (g = f_B - H f_b), one solve with 4 right-hand sides */
         const int nb = cd->n_body;
-        for (int j = 0; j < 4; ++j) {
-            const double *real_load = j < 3 ? sys->body_load + (size_t)j * n : NULL;
-            double complex *g = w->dload + (size_t)j * nk, *fb = w->dbody + (size_t)j * nb;
-            for (int kk = 0; kk < nk; ++kk) {
-                int r = cd->kept_nodes[kk];
-                g[kk] = real_load ? real_load[r] : rhs4[r];
+        int solved = 0;
+        if (low_rank) {
+            /* 2. the four loads, condensed (G = F_B - H F_b), split into real and imaginary
+             * columns (the radiation loads are real) */
+            double *G = w->gs, *Fb = w->fbs;
+            for (int j = 0; j < 4; ++j) {
+                const double *real_load = j < 3 ? sys->body_load + (size_t)j * n : NULL;
+                for (int kk = 0; kk < nk; ++kk) {
+                    int r = cd->kept_nodes[kk];
+                    G[(size_t)nk * j + kk] = real_load ? real_load[r] : creal(rhs4[r]);
+                    G[(size_t)nk * (4 + j) + kk] = real_load ? 0.0 : cimag(rhs4[r]);
+                }
+                for (int q = 0; q < nb; ++q) {
+                    int r = cd->body_nodes[q];
+                    Fb[(size_t)nb * j + q] = real_load ? real_load[r] : creal(rhs4[r]);
+                    Fb[(size_t)nb * (4 + j) + q] = real_load ? 0.0 : cimag(rhs4[r]);
+                }
             }
-            for (int q = 0; q < nb; ++q) {
-                int r = cd->body_nodes[q];
-                fb[q] = real_load ? real_load[r] : rhs4[r];
-                const double *hq = cd->H + (size_t)nk * q;
-                for (int kk = 0; kk < nk; ++kk)
-                    g[kk] -= hq[kk] * fb[q];
+            if (nb > 0)
+                lw_dense_real_gemm(0, nk, 8, nb, -1.0, cd->H, nk, Fb, nb, 1.0, G, nk);
+            /* 3. the real factorisation and the Woodbury solve, accepted on its residual */
+            solved = lowrank_solve(w, nk, &residual);
+            if (solved) {
+                /* kept nodes from the solve, interior body nodes phi_b = Y_b f_b - H^T phi_B */
+                const double *X = w->xs;
+                double *V = w->vs;
+                if (nb > 0) {
+                    lw_dense_real_gemm(0, nb, 8, nb, 1.0, cd->Yb, nb, Fb, nb, 0.0, V, nb);
+                    lw_dense_real_gemm(1, nb, 8, nk, -1.0, cd->H, nk, X, nk, 1.0, V, nb);
+                }
+                for (int j = 0; j < 4; ++j) {
+                    double complex *phi = w->sol + (size_t)j * n;
+                    for (int kk = 0; kk < nk; ++kk)
+                        phi[cd->kept_nodes[kk]] =
+                            CMPLX(X[(size_t)nk * j + kk], X[(size_t)nk * (4 + j) + kk]);
+                    for (int q = 0; q < nb; ++q)
+                        phi[cd->body_nodes[q]] =
+                            CMPLX(V[(size_t)nb * j + q], V[(size_t)nb * (4 + j) + q]);
+                }
+            } else {
+                /* the complex solve below takes the same condensed loads */
+                for (int j = 0; j < 4; ++j) {
+                    for (int kk = 0; kk < nk; ++kk)
+                        w->dload[(size_t)nk * j + kk] =
+                            CMPLX(G[(size_t)nk * j + kk], G[(size_t)nk * (4 + j) + kk]);
+                    for (int q = 0; q < nb; ++q)
+                        w->dbody[(size_t)nb * j + q] =
+                            CMPLX(Fb[(size_t)nb * j + q], Fb[(size_t)nb * (4 + j) + q]);
+                }
+            }
+        } else {
+            /* 2. the four loads, condensed (g = f_B - H f_b) */
+            for (int j = 0; j < 4; ++j) {
+                const double *real_load = j < 3 ? sys->body_load + (size_t)j * n : NULL;
+                double complex *g = w->dload + (size_t)j * nk, *fb = w->dbody + (size_t)j * nb;
+                for (int kk = 0; kk < nk; ++kk) {
+                    int r = cd->kept_nodes[kk];
+                    g[kk] = real_load ? real_load[r] : rhs4[r];
+                }
+                for (int q = 0; q < nb; ++q) {
+                    int r = cd->body_nodes[q];
+                    fb[q] = real_load ? real_load[r] : rhs4[r];
+                    const double *hq = cd->H + (size_t)nk * q;
+                    for (int kk = 0; kk < nk; ++kk)
+                        g[kk] -= hq[kk] * fb[q];
+                }
             }
         }
-        memcpy(w->dsol, w->dload, 4 * (size_t)nk * sizeof *w->dsol);
-        if ((status = lw_dense_sym_solve(nk, A, w->ipiv, 4, w->dsol, err)) < 0)
-            return lw_error_prefix(err, "omega = %g rad/s: ", omega);
-        /* residual with the unfactorised copy; the factors in da are no longer needed and
-         * da (n_kept^2 >= 4 n_kept values) is the scratch */
-        residual = lw_dense_sym_residual(nk, w->da_copy, 4, w->dsol, w->dload, w->da);
-        for (int j = 0; j < 4; ++j) {
-            /* kept nodes from the solve, interior body nodes phi_b = Y_b f_b - H^T phi_B */
-            const double complex *x = w->dsol + (size_t)j * nk, *fb = w->dbody + (size_t)j * nb;
-            double complex *phi = w->sol + (size_t)j * n;
-            for (int kk = 0; kk < nk; ++kk)
-                phi[cd->kept_nodes[kk]] = x[kk];
-            for (int q = 0; q < nb; ++q) {
-                const double *hq = cd->H + (size_t)nk * q, *yq = cd->Yb + (size_t)nb * q;
-                double complex v = 0;
+        t2 = now_s();
+        if (!solved) {
+            if (low_rank) { /* A = A_r + i U d U^T, the same values frequency_terms made */
+                for (size_t q = 0; q < nk2; ++q)
+                    A[q] = w->ra_copy[q];
+                for (int s = 0; s < 2; ++s) {
+                    const lw_rad_side *side = &sys->side[s];
+                    const int nr = side->n_nodes, M = p->n_modes + 1;
+                    for (int r = 0; r < nr; ++r)
+                        for (int q = r; q < nr; ++q) {
+                            double im = w->coef[0] * w->bt[s][(size_t)r * M] * w->bt[s][(size_t)q * M];
+                            A[cd->side_pos[s][(size_t)r * nr + q]] += CMPLX(0.0, im);
+                            if (q != r)
+                                A[cd->side_pos[s][(size_t)q * nr + r]] += CMPLX(0.0, im);
+                        }
+                }
+                w->n_fallback++;
+            }
+            /* 3. dense complex factorisation of the kept system (a copy is kept for the
+             * residual), one solve with 4 right-hand sides */
+            memcpy(w->da_copy, A, nk2 * sizeof *A);
+            if ((status = lw_dense_sym_factor(nk, A, w->ipiv, w->dwork, w->lwork, err)) < 0)
+                return lw_error_prefix(err, "omega = %g rad/s: ", omega);
+            memcpy(w->dsol, w->dload, 4 * (size_t)nk * sizeof *w->dsol);
+            if ((status = lw_dense_sym_solve(nk, A, w->ipiv, 4, w->dsol, err)) < 0)
+                return lw_error_prefix(err, "omega = %g rad/s: ", omega);
+            /* residual with the unfactorised copy; the factors in da are no longer needed and
+             * da (n_kept^2 >= 4 n_kept values) is the scratch */
+            residual = lw_dense_sym_residual(nk, w->da_copy, 4, w->dsol, w->dload, w->da);
+            for (int j = 0; j < 4; ++j) {
+                /* kept nodes from the solve, interior body nodes phi_b = Y_b f_b - H^T phi_B */
+                const double complex *x = w->dsol + (size_t)j * nk, *fb = w->dbody + (size_t)j * nb;
+                double complex *phi = w->sol + (size_t)j * n;
                 for (int kk = 0; kk < nk; ++kk)
-                    v -= hq[kk] * x[kk];
-                for (int pp = 0; pp < nb; ++pp)
-                    v += yq[pp] * fb[pp]; /* Y_b symmetric: row q = column q */
-                phi[cd->body_nodes[q]] = v;
+                    phi[cd->kept_nodes[kk]] = x[kk];
+                for (int q = 0; q < nb; ++q) {
+                    const double *hq = cd->H + (size_t)nk * q, *yq = cd->Yb + (size_t)nb * q;
+                    double complex v = 0;
+                    for (int kk = 0; kk < nk; ++kk)
+                        v -= hq[kk] * x[kk];
+                    for (int pp = 0; pp < nb; ++pp)
+                        v += yq[pp] * fb[pp]; /* Y_b symmetric: row q = column q */
+                    phi[cd->body_nodes[q]] = v;
+                }
             }
         }
         t3 = now_s();
@@ -685,6 +863,7 @@ void lw_hydro_plan_info_get(const lw_hydro_plan *p, lw_fem_plan_info *info)
         info->timing.solve += p->ws[t].t_solve;
         info->timing.post += p->ws[t].t_post;
         info->timing.frequencies += p->ws[t].count;
+        info->complex_fallbacks += p->ws[t].n_fallback;
     }
 }
 
@@ -694,6 +873,7 @@ void lw_hydro_plan_reset_timing(lw_hydro_plan *p)
         fem_workspace *w = &p->ws[t];
         w->t_system = w->t_factor = w->t_solve = w->t_post = 0;
         w->count = 0;
+        w->n_fallback = 0;
     }
 }
 
@@ -736,7 +916,7 @@ int lw_hydro_plan_system(lw_hydro_plan *plan, double omega, double complex *valu
         return lw_fail(err, LW_EINVAL, "lw_hydro_plan_system: NULL output buffer");
     const long n = plan->sys->pattern->n;
     double complex incident[3];
-    frequency_terms(plan, &plan->ws[0], NULL, omega, values, rhs + 3 * n, incident);
+    frequency_terms(plan, &plan->ws[0], NULL, omega, values, NULL, rhs + 3 * n, incident);
     for (int j = 0; j < 3; ++j)
         for (long r = 0; r < n; ++r)
             rhs[(size_t)j * n + r] = plan->sys->body_load[(size_t)j * n + r];
@@ -752,7 +932,7 @@ int lw_hydro_plan_postprocess(lw_hydro_plan *plan, double omega, const double co
         return lw_fail(err, LW_EINVAL, "frequency omega = %g rad/s (must be > 0)", omega);
     fem_workspace *w = &plan->ws[0];
     double complex incident[3];
-    frequency_terms(plan, w, NULL, omega, NULL, w->rhs, incident); /* w->bt, incident */
+    frequency_terms(plan, w, NULL, omega, NULL, NULL, w->rhs, incident); /* w->bt, incident */
     post_process(plan, w, omega, solutions, incident, out);
     return LW_OK;
 }

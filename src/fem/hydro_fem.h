@@ -31,6 +31,10 @@ typedef struct lw_fem_options {
     /* user argument of setup_progress over the assembly's element loop (a label for
      * lw_progress_tty); NULL: the assembly reports no progress */
     void *assembly_progress_user;
+    /* condensed DtN plans: 1 factorises the complex kept system at every frequency (zsytrf),
+     * 0 (default) its real part with the Woodbury update of the propagating mode, checked
+     * by its residual (dense.h; tests and benchmarks compare the two) */
+    int complex_factor;
 } lw_fem_options;
 
 /* How each frequency's system is solved.  Both give the same answer to round-off. */
@@ -64,6 +68,7 @@ typedef struct lw_fem_plan_info {
     int radiation;
     double x_left, x_right;
     lw_fem_timing timing;
+    long complex_fallbacks; /* frequencies the Woodbury path's residual check sent to zsytrf */
 } lw_fem_plan_info;
 
 /* Build the plan for a mesh (validated here) in water *water (water->depth must equal

@@ -16,3 +16,7 @@ test('mesh_size', executable('test_mesh_size', 'test_mesh_size.c',
 test('twin_hull', executable('test_twin_hull', 'test_twin_hull.c',
   include_directories : test_inc, dependencies : [lw_fem_dep, lw_motion_dep, lw_meshio_dep]),
   suite : 'fem', timeout : 120)
+# the condensed DtN system solved as its real part with the Woodbury update (dense.h) against
+# Gaussian elimination and against the complex factorisation of the plan (complex_factor)
+test('dense_lowrank', executable('test_dense_lowrank', 'test_dense_lowrank.c',
+  include_directories : test_inc, dependencies : [lw_fem_dep]), suite : 'fem', timeout : 120)
