@@ -15,7 +15,8 @@ suitesparse_inc = include_directories('/usr/include/suitesparse')
 umfpack_lib = cc.find_library('umfpack')
 suitesparseconfig_lib = cc.find_library('suitesparseconfig')
 amd_lib = cc.find_library('amd')
-umfpack_dep = declare_dependency(dependencies : [umfpack_lib, amd_lib, suitesparseconfig_lib],
+cholmod_lib = cc.find_library('cholmod') # the condensation's Cholesky factorisation (condense.c)
+umfpack_dep = declare_dependency(dependencies : [umfpack_lib, cholmod_lib, amd_lib, suitesparseconfig_lib],
   include_directories : suitesparse_inc)
 klu_lib = cc.find_library('klu', required : false)
 btf_lib = cc.find_library('btf', required : false)

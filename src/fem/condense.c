@@ -1,21 +1,32 @@
 /* condense.c: Schur complement of the interior of the Laplacian (see condense.h).
  * S is built column by column: for each kept node b, solve K_II x = K_Ib (one sparse
- * solve with the factors of K_II) and subtract K_BI x from K_Bb.  Done once per plan. */
+ * solve with the factors of K_II) and subtract K_BI x from K_Bb.  Done once per plan.
+ * K_II is symmetric positive definite (the Laplacian's stiffness with the kept nodes
+ * removed): CHOLMOD's supernodal Cholesky factorisation solves the columns in blocks of
+ * CONDENSE_BLOCK with dense (BLAS-3) kernels; UMFPACK's LU, one column at a time, is the
+ * fallback if CHOLMOD finds it not positive definite (never seen; kept so that a mesh the
+ * Cholesky refuses still runs). */
 #include "condense.h"
 
 #include <pthread.h>
 #include <string.h>
 
+#include <cholmod.h>
+
 #include "lw_alloc.h"
 #include "splu.h"
 
 #define CONDENSE_MAX_THREADS 64
+/* columns solved together with the Cholesky factors: fixed, so that each column's value does
+ * not depend on the number of threads (the block kernels' rounding depends on the block) */
+#define CONDENSE_BLOCK 16
 
 typedef struct condense_job {
     lw_condensed *c;
     const lw_fem_system *sys;
     const int *interior_index;
     const lw_splu_real *num;
+    cholmod_factor *chol; /* the Cholesky factors (num unused), or NULL */
     int ni;
     long total, next, done;
     lw_progress_fn progress;
@@ -32,20 +43,18 @@ typedef struct condense_worker_arg {
 
 /* Column item of the condensation: item < n_kept is kept column kb (S[:, kb] -= K_BI x with
  * K_II x = K_Ib), else the body response pb = item - n_kept (Y e_p, its rows on the body and
- * H[:, pb] = K_BI Y e_p).  Writes only that column. */
-static int condense_item(const condense_job *job, long item, double *rhs, double *x, long *wi,
-                         double *w, lw_error *err)
+ * H[:, pb] = K_BI Y e_p).  item_rhs writes its right-hand side (0 when it is zero: nothing to
+ * do), item_apply uses the solution x; each writes only that item's column. */
+static int item_rhs(const condense_job *job, long item, double *rhs)
 {
-    lw_condensed *c = job->c;
+    const lw_condensed *c = job->c;
     const lw_pattern *pat = job->sys->pattern;
     const double *stiffness = job->sys->stiffness;
     const int *interior_index = job->interior_index;
-    const long n = pat->n;
-    const int nk = c->n_kept, ni = job->ni;
-    memset(rhs, 0, (size_t)ni * sizeof *rhs);
+    const int nk = c->n_kept;
+    memset(rhs, 0, (size_t)job->ni * sizeof *rhs);
     if (item < nk) {
-        int kb = (int)item;
-        long col = c->kept_nodes[kb];
+        long col = c->kept_nodes[item];
         int any = 0;
         for (long p = pat->col_ptr[col]; p < pat->col_ptr[col + 1]; ++p) {
             int ir = interior_index[pat->row_idx[p]];
@@ -54,11 +63,24 @@ static int condense_item(const condense_job *job, long item, double *rhs, double
                 any = 1;
             }
         }
-        if (!any)
-            return LW_OK;
-        LW_TRY(lw_splu_real_solve_work(job->num, x, rhs, wi, w, err));
+        return any;
+    }
+    /* body responses: Y e_p = K_II^{-1} e_p for each interior body node p */
+    rhs[interior_index[c->body_nodes[item - nk]]] = 1.0;
+    return 1;
+}
+
+static void item_apply(const condense_job *job, long item, const double *x)
+{
+    lw_condensed *c = job->c;
+    const lw_pattern *pat = job->sys->pattern;
+    const double *stiffness = job->sys->stiffness;
+    const int *interior_index = job->interior_index;
+    const long n = pat->n;
+    const int nk = c->n_kept;
+    if (item < nk) {
         /* S[:, kb] -= K_BI x, with K_BI[r, i] read from column i (K1 is symmetric) */
-        double *scol = c->schur + (size_t)nk * kb;
+        double *scol = c->schur + (size_t)nk * item;
         for (long gi = 0; gi < n; ++gi) {
             int ii = interior_index[gi];
             if (ii < 0)
@@ -72,12 +94,9 @@ static int condense_item(const condense_job *job, long item, double *rhs, double
                     scol[kr] -= stiffness[p] * xi;
             }
         }
-        return LW_OK;
+        return;
     }
-    /* body responses: Y e_p = K_II^{-1} e_p for each interior body node p */
     int pb = (int)(item - nk);
-    rhs[interior_index[c->body_nodes[pb]]] = 1.0;
-    LW_TRY(lw_splu_real_solve_work(job->num, x, rhs, wi, w, err));
     for (int q = 0; q < c->n_body; ++q)
         c->Yb[q + (size_t)c->n_body * pb] = x[interior_index[c->body_nodes[q]]];
     double *hcol = c->H + (size_t)nk * pb;
@@ -91,6 +110,39 @@ static int condense_item(const condense_job *job, long item, double *rhs, double
                 hcol[kr] += stiffness[p] * x[ii];
         }
     }
+}
+
+/* One item with UMFPACK's factors. */
+static int condense_item(const condense_job *job, long item, double *rhs, double *x, long *wi,
+                         double *w, lw_error *err)
+{
+    if (!item_rhs(job, item, rhs))
+        return LW_OK;
+    LW_TRY(lw_splu_real_solve_work(job->num, x, rhs, wi, w, err));
+    item_apply(job, item, x);
+    return LW_OK;
+}
+
+/* Items first .. first + count - 1 with the Cholesky factors, one block solve; rhs holds
+ * ni x CONDENSE_BLOCK values; cm is this thread's CHOLMOD workspace. */
+static int condense_block(const condense_job *job, long first, int count, double *rhs,
+                          cholmod_common *cm, lw_error *err)
+{
+    const size_t ni = (size_t)job->ni;
+    for (int j = 0; j < count; ++j)
+        item_rhs(job, first + j, rhs + ni * j);
+    cholmod_dense b = {.nrow = ni, .ncol = (size_t)count, .nzmax = ni * (size_t)count, .d = ni,
+                       .x = rhs, .z = NULL, .xtype = CHOLMOD_REAL, .dtype = CHOLMOD_DOUBLE};
+    cholmod_dense *x = cholmod_l_solve(CHOLMOD_A, job->chol, &b, cm);
+    if (!x || cm->status < CHOLMOD_OK) {
+        if (x)
+            cholmod_l_free_dense(&x, cm);
+        return lw_fail(err, LW_ENUMERIC, "condensation: CHOLMOD solve failed (status %d)",
+                       cm->status);
+    }
+    for (int j = 0; j < count; ++j)
+        item_apply(job, first + j, (const double *)x->x + ni * j);
+    cholmod_l_free_dense(&x, cm);
     return LW_OK;
 }
 
@@ -99,12 +151,21 @@ static void *condense_worker(void *arg_)
     condense_worker_arg *arg = arg_;
     condense_job *job = arg->job;
     size_t ni = (size_t)job->ni;
-    double *rhs = lw_malloc(ni * sizeof *rhs), *x = lw_malloc(ni * sizeof *x);
-    long *wi = lw_malloc(ni * sizeof *wi);
-    double *w = lw_malloc(5 * ni * sizeof *w);
+    const int block = job->chol ? CONDENSE_BLOCK : 1;
+    double *rhs = lw_malloc(ni * block * sizeof *rhs), *x = NULL, *w = NULL;
+    long *wi = NULL;
+    cholmod_common cm;
+    if (job->chol) {
+        cholmod_l_start(&cm);
+        cm.print = 0;
+    } else {
+        x = lw_malloc(ni * sizeof *x);
+        wi = lw_malloc(ni * sizeof *wi);
+        w = lw_malloc(5 * ni * sizeof *w);
+    }
     lw_error err;
     lw_error_clear(&err);
-    int status = (!rhs || !x || !wi || !w)
+    int status = (!rhs || (!job->chol && (!x || !wi || !w)))
                      ? lw_fail(&err, LW_ENOMEM, "condensation: out of memory (%zu nodes)", ni)
                      : LW_OK;
     /* about 100 reports over the columns and body responses */
@@ -115,27 +176,63 @@ static void *condense_worker(void *arg_)
             job->status = status;
             job->err = err;
         }
-        long item = job->status < 0 ? job->total : job->next++;
+        /* items in fixed blocks: block k is items k*block .. (k+1)*block - 1 */
+        long item = job->status < 0 ? job->total : job->next;
+        if (item < job->total)
+            job->next += block;
         long done = job->done;
         pthread_mutex_unlock(&job->lock);
         if (item >= job->total)
             break;
-        if (arg->main_thread && job->progress && item % step == 0)
+        int count = job->total - item < block ? (int)(job->total - item) : block;
+        if (arg->main_thread && job->progress && item / step != (item + count) / step)
             job->progress(job->progress_user, done, job->total);
-        status = condense_item(job, item, rhs, x, wi, w, &err);
+        status = job->chol ? condense_block(job, item, count, rhs, &cm, &err)
+                           : condense_item(job, item, rhs, x, wi, w, &err);
         pthread_mutex_lock(&job->lock);
-        job->done++;
+        job->done += count;
         if (status < 0 && job->status == 0) {
             job->status = status;
             job->err = err;
         }
         pthread_mutex_unlock(&job->lock);
     }
+    if (job->chol)
+        cholmod_l_finish(&cm);
     lw_free(rhs);
     lw_free(x);
     lw_free(wi);
     lw_free(w);
     return NULL;
+}
+
+/* The Cholesky factors of the interior matrix (CSC, both triangles stored), or NULL when
+ * CHOLMOD cannot factorise it (not positive definite, out of memory): the caller uses
+ * UMFPACK then.  cm is started by the caller. */
+static cholmod_factor *cholesky(long ni, long *ptr, long *row, double *val, cholmod_common *cm)
+{
+    cm->print = 0;
+    cm->nmethods = 1; /* AMD, as UMFPACK's symmetric strategy: no METIS trials */
+    cm->method[0].ordering = CHOLMOD_AMD;
+    cm->postorder = 1;
+    cm->supernodal = CHOLMOD_SUPERNODAL;
+    int sorted = 1;
+    for (long c = 0; c < ni && sorted; ++c)
+        for (long q = ptr[c] + 1; q < ptr[c + 1]; ++q)
+            if (row[q] <= row[q - 1])
+                sorted = 0;
+    cholmod_sparse a = {.nrow = (size_t)ni, .ncol = (size_t)ni, .nzmax = (size_t)ptr[ni],
+                        .p = ptr, .i = row, .x = val, .stype = -1, .itype = CHOLMOD_LONG,
+                        .xtype = CHOLMOD_REAL, .dtype = CHOLMOD_DOUBLE, .sorted = sorted,
+                        .packed = 1};
+    cholmod_factor *l = cholmod_l_analyze(&a, cm);
+    if (!l)
+        return NULL;
+    if (!cholmod_l_factorize(&a, l, cm) || cm->status != CHOLMOD_OK || l->minor != (size_t)ni) {
+        cholmod_l_free_factor(&l, cm);
+        return NULL;
+    }
+    return l;
 }
 
 void lw_condensed_free(lw_condensed **cond)
@@ -170,8 +267,25 @@ int lw_condensed_create_progress(lw_condensed **cond, const lw_fem_system *sys,
     return lw_condensed_create_threads(cond, sys, 1, progress, progress_user, err);
 }
 
+static int condensed_create(lw_condensed **cond, const lw_fem_system *sys, int threads,
+                            int use_lu, lw_progress_fn progress, void *progress_user,
+                            lw_error *err);
+
 int lw_condensed_create_threads(lw_condensed **cond, const lw_fem_system *sys, int threads,
                                 lw_progress_fn progress, void *progress_user, lw_error *err)
+{
+    return condensed_create(cond, sys, threads, 0, progress, progress_user, err);
+}
+
+int lw_condensed_create_lu(lw_condensed **cond, const lw_fem_system *sys, int threads,
+                           lw_error *err)
+{
+    return condensed_create(cond, sys, threads, 1, NULL, NULL, err);
+}
+
+static int condensed_create(lw_condensed **cond, const lw_fem_system *sys, int threads,
+                            int use_lu, lw_progress_fn progress, void *progress_user,
+                            lw_error *err)
 {
     if (!cond || !sys)
         return lw_fail(err, LW_EINVAL, "lw_condensed_create: NULL argument");
@@ -184,6 +298,9 @@ int lw_condensed_create_threads(lw_condensed **cond, const lw_fem_system *sys, i
     long *ii_ptr = NULL, *ii_row = NULL;
     double *ii_val = NULL;
     lw_splu_real *num = NULL;
+    cholmod_common cm;
+    cholmod_l_start(&cm);
+    cholmod_factor *chol = NULL;
     lw_condensed *c = lw_calloc(1, sizeof *c);
     if (!c)
         return lw_fail(err, LW_ENOMEM, "condensation: out of memory");
@@ -271,7 +388,8 @@ int lw_condensed_create_threads(lw_condensed **cond, const lw_fem_system *sys, i
             }
             ii_ptr[ic + 1] = q;
         }
-        if ((status = lw_splu_real_factor(&num, ni, ii_ptr, ii_row, ii_val, err)) < 0) {
+        chol = use_lu ? NULL : cholesky(ni, ii_ptr, ii_row, ii_val, &cm);
+        if (!chol && (status = lw_splu_real_factor(&num, ni, ii_ptr, ii_row, ii_val, err)) < 0) {
             lw_error_prefix(err, "interior Laplacian (%d nodes): ", ni);
             goto fail;
         }
@@ -280,14 +398,15 @@ int lw_condensed_create_threads(lw_condensed **cond, const lw_fem_system *sys, i
         /* the nk kept columns and the n_body body responses, independent solves with the
          * one factorisation: shared over the threads, each writing its own columns */
         condense_job job = {.c = c, .sys = sys, .interior_index = interior_index,
-                            .num = num, .ni = ni,
+                            .num = num, .chol = chol, .ni = ni,
                             .total = (long)nk + c->n_body, .progress = progress,
                             .progress_user = progress_user};
         pthread_mutex_init(&job.lock, NULL);
         lw_error_clear(&job.err);
         int nt = threads < 1 ? 1 : (threads > CONDENSE_MAX_THREADS ? CONDENSE_MAX_THREADS : threads);
-        if (nt > job.total)
-            nt = (int)job.total;
+        long blocks = chol ? (job.total + CONDENSE_BLOCK - 1) / CONDENSE_BLOCK : job.total;
+        if (nt > blocks)
+            nt = (int)blocks;
         condense_worker_arg args[CONDENSE_MAX_THREADS];
         pthread_t tid[CONDENSE_MAX_THREADS];
         int started = 1;
@@ -360,6 +479,9 @@ nomem:
 fail:
     lw_condensed_free(&c);
 done:
+    if (chol)
+        cholmod_l_free_factor(&chol, &cm);
+    cholmod_l_finish(&cm);
     lw_splu_real_free(&num);
     lw_free(interior_index);
     lw_free(ii_ptr);

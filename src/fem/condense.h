@@ -1,7 +1,7 @@
 /* condense.h: static condensation of the frequency-independent interior.  Only the
  * nodes on the free surface and the radiation boundaries ("kept" nodes, B) carry
  * frequency-dependent matrix terms; the interior block K_II of the Laplacian (eq. 25,
- * everything else, the body included) is factorised once (UMFPACK, splu.h) and
+ * everything else, the body included) is factorised once (CHOLMOD, condense.c) and
  * eliminated:  S = K_BB - K_BI K_II^{-1} K_IB  (dense, real symmetric, n_kept^2).
  * A load f on the body becomes g = f_B - H f_b with H = K_BI Y, Y = K_II^{-1} E_b (E_b the
  * interior body nodes' unit vectors), and the body potential is recovered as
@@ -43,9 +43,14 @@ int lw_condensed_create(lw_condensed **cond, const lw_fem_system *sys, lw_error 
 int lw_condensed_create_progress(lw_condensed **cond, const lw_fem_system *sys,
                                  lw_progress_fn progress, void *progress_user, lw_error *err);
 /* The same with the interior solves (one per kept node and per interior body node, each
- * writing its own column) shared over threads (>= 1): the same result bit for bit. */
+ * writing its own column) shared over threads (>= 1): the same result bit for bit.
+ * K_II is factorised by CHOLMOD's supernodal Cholesky (the columns solved in blocks),
+ * UMFPACK's LU when CHOLMOD refuses it. */
 int lw_condensed_create_threads(lw_condensed **cond, const lw_fem_system *sys, int threads,
                                 lw_progress_fn progress, void *progress_user, lw_error *err);
+/* The same always with UMFPACK's LU, one column at a time (tests compare the two). */
+int lw_condensed_create_lu(lw_condensed **cond, const lw_fem_system *sys, int threads,
+                           lw_error *err);
 void lw_condensed_free(lw_condensed **cond);
 
 #endif

@@ -20,3 +20,6 @@ test('twin_hull', executable('test_twin_hull', 'test_twin_hull.c',
 # Gaussian elimination and against the complex factorisation of the plan (complex_factor)
 test('dense_lowrank', executable('test_dense_lowrank', 'test_dense_lowrank.c',
   include_directories : test_inc, dependencies : [lw_fem_dep]), suite : 'fem', timeout : 120)
+# the condensation with CHOLMOD's block Cholesky against UMFPACK's LU; S 1 = 0
+test('condense_cholesky', executable('test_condense_cholesky', 'test_condense_cholesky.c',
+  include_directories : test_inc, dependencies : [lw_fem_dep]), suite : 'fem', timeout : 120)
