@@ -525,11 +525,13 @@ static void post_process(const lw_hydro_plan *p, const fem_workspace *w, double 
  * the real factorisation of A_r (w->ra, copy in w->ra_copy) and the Woodbury update, one
  * step of iterative refinement when the residual is above the bound.  1 when accepted
  * (*residual set), 0 when the caller must solve with the complex factorisation. */
-static int lowrank_solve(fem_workspace *w, int nk, double *residual)
+static int lowrank_solve(fem_workspace *w, int nk, double *residual, double *t_factored)
 {
     const size_t nk2 = (size_t)nk * nk;
     memcpy(w->ra_copy, w->ra, nk2 * sizeof *w->ra);
-    if (lw_dense_real_sym_factor(nk, w->ra, w->ipiv, w->rwork, w->rlwork, NULL) < 0 ||
+    int factored = lw_dense_real_sym_factor(nk, w->ra, w->ipiv, w->rwork, w->rlwork, NULL) == 0;
+    *t_factored = now_s();
+    if (!factored ||
         lw_dense_lowrank_solve(nk, w->ra, w->ipiv, 2, w->ulow, w->dlow, 4, w->gs, w->xs,
                                w->lowwork, NULL) < 0)
         return 0;
@@ -591,7 +593,7 @@ static int execute_ws(lw_hydro_plan *p, fem_workspace *w, double omega, lw_hydro
             if (nb > 0)
                 lw_dense_real_gemm(0, nk, 8, nb, -1.0, cd->H, nk, Fb, nb, 1.0, G, nk);
             /* 3. the real factorisation and the Woodbury solve, accepted on its residual */
-            solved = lowrank_solve(w, nk, &residual);
+            solved = lowrank_solve(w, nk, &residual, &t2);
             if (solved) {
                 /* kept nodes from the solve, interior body nodes phi_b = Y_b f_b - H^T phi_B */
                 const double *X = w->xs;
@@ -638,8 +640,8 @@ static int execute_ws(lw_hydro_plan *p, fem_workspace *w, double omega, lw_hydro
                 }
             }
         }
-        t2 = now_s();
         if (!solved) {
+            t2 = now_s();
             if (low_rank) { /* A = A_r + i U d U^T, the same values frequency_terms made */
                 for (size_t q = 0; q < nk2; ++q)
                     A[q] = w->ra_copy[q];
