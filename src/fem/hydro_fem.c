@@ -53,6 +53,7 @@ typedef struct fem_workspace {
     /* split (real parts, then imaginary parts) loads, solutions, residual and correction
      * (n_kept x 8), body loads and body values (n_body x 8) */
     double *gs, *xs, *rs, *cs, *fbs, *vs;
+    double *dtn_scaled, *dtn_block; /* c_m b_m[r] (N + 1 x n_r) and one side's R (n_r x n_r) */
     long n_fallback; /* frequencies solved with zsytrf after the real path's residual check */
     double t_system, t_factor, t_solve, t_post;
     long count;
@@ -120,6 +121,8 @@ static void workspace_free(fem_workspace *w)
     lw_free(w->rwork);
     lw_free(w->ulow);
     lw_free(w->lowwork);
+    lw_free(w->dtn_scaled);
+    lw_free(w->dtn_block);
     lw_free(w->gs);
     lw_free(w->xs);
     lw_free(w->rs);
@@ -186,8 +189,12 @@ static int workspace_init(lw_hydro_plan *p, fem_workspace *w, lw_error *err)
     w->cs = lw_malloc(8 * nk * sizeof *w->cs);
     w->fbs = lw_malloc(8 * nb * sizeof *w->fbs);
     w->vs = lw_malloc(8 * nb * sizeof *w->vs);
+    size_t nr = (size_t)(p->sys->side[0].n_nodes > p->sys->side[1].n_nodes
+                             ? p->sys->side[0].n_nodes : p->sys->side[1].n_nodes);
+    w->dtn_scaled = lw_malloc((nr ? nr : 1) * (size_t)(N + 1) * sizeof *w->dtn_scaled);
+    w->dtn_block = lw_malloc((nr ? nr * nr : 1) * sizeof *w->dtn_block);
     if (!w->ra || !w->ra_copy || !w->rwork || !w->ulow || !w->lowwork || !w->gs || !w->xs ||
-        !w->rs || !w->cs || !w->fbs || !w->vs)
+        !w->rs || !w->cs || !w->fbs || !w->vs || !w->dtn_scaled || !w->dtn_block)
         return lw_fail(err, LW_ENOMEM, "FEM plan workspace (kept system %zu): out of memory", nk);
     return LW_OK;
 }
@@ -393,22 +400,28 @@ static void frequency_terms(const lw_hydro_plan *p, fem_workspace *w, const lw_c
         const long *pos = cd ? cd->side_pos[s] : side->block_map;
         const double *bt = w->bt[s], *c = w->coef;
         if (A_real) {
-            /* real part: the evanescent modes; imaginary part: c_0 b_0 b_0^T, column s of U */
+            /* real part: the evanescent modes, R = B^T diag(c) B over m >= 1 with bt the
+             * column-major (N + 1) x n_r matrix B (one dgemm); imaginary part: c_0 b_0 b_0^T,
+             * column s of U */
             const long nk = cd->n_kept;
             w->dlow[s] = c[0];
             for (int r = 0; r < nr; ++r) {
                 const double *br = bt + (size_t)r * M;
+                double *sr = w->dtn_scaled + (size_t)r * M;
                 w->ulow[(size_t)nk * s + pos[(size_t)r * nr + r] % nk] = br[0];
-                for (int q = r; q < nr; ++q) {
-                    const double *bq = bt + (size_t)q * M;
-                    double re = 0;
-                    for (int m = 1; m < M; ++m)
-                        re += c[m] * br[m] * bq[m];
+                for (int m = 1; m < M; ++m)
+                    sr[m] = c[m] * br[m];
+            }
+            if (M > 1 && nr > 0)
+                lw_dense_real_gemm(1, nr, nr, M - 1, 1.0, bt + 1, M, w->dtn_scaled + 1, M, 0.0,
+                                   w->dtn_block, nr);
+            for (int q = 0; q < nr; ++q)
+                for (int r = q; r < nr; ++r) { /* the lower triangle, both places */
+                    double re = M > 1 ? w->dtn_block[r + (size_t)nr * q] : 0.0;
                     A_real[pos[(size_t)r * nr + q]] += re;
                     if (q != r)
                         A_real[pos[(size_t)q * nr + r]] += re;
                 }
-            }
             continue;
         }
         for (int r = 0; r < nr; ++r) {
