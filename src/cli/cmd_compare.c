@@ -481,7 +481,7 @@ static void draw_plots(const char *dir, lw_summary *s, int *no_gnuplot)
         {"kt.png", "Kt", "K_t"},
     };
     char script[4096], png[64];
-    lw_plot_batch batch = {0}; /* drawn together, two gnuplot processes at a time */
+    lw_plot_batch batch = {0}; /* drawn together, all gnuplot processes at once */
     for (int i = 0; i < 4; ++i) {
         snprintf(script, sizeof script,
                  "set datafile separator ','\nset key autotitle columnhead\n"

@@ -115,11 +115,17 @@ int lw_plot_batch_draw(lw_plot_batch *b, const char *command, const char *dir, l
             memset(&ignore, 0, sizeof ignore);
             ignore.sa_handler = SIG_IGN;
             sigaction(SIGPIPE, &ignore, &old);
-            pthread_t tid;
-            int second = b->n > 1 && pthread_create(&tid, NULL, plot_worker, job) == 0;
+            /* one thread (one gnuplot process) per plot: each gnuplot is short (~0.08 s
+             * CPU, much of it start-up and waiting), so all of them at once keep both cores
+             * busy to the end instead of leaving one idle in the last pair */
+            pthread_t tid[LW_PLOT_BATCH_MAX];
+            int started = 0;
+            while (started + 1 < b->n &&
+                   pthread_create(&tid[started], NULL, plot_worker, job) == 0)
+                started++;
             plot_worker(job);
-            if (second)
-                pthread_join(tid, NULL);
+            for (int t = 0; t < started; ++t)
+                pthread_join(tid[t], NULL);
             sigaction(SIGPIPE, &old, NULL);
             pthread_mutex_destroy(&job->lock);
             for (int i = 0; i < b->n; ++i)
@@ -165,7 +171,7 @@ void lw_motion_run_plots(const lw_motion_run *r, const char *command, const char
     if (r->n < 2)
         return; /* one frequency is a point, not a curve */
     int no_gnuplot = 0;
-    lw_plot_batch batch = {0}; /* drawn together at the end, two gnuplot processes at a time */
+    lw_plot_batch batch = {0}; /* drawn together at the end, all gnuplot processes at once */
     int n_lines = lw_motion_line_count(r->system);
     double f_lo = r->points[0].f_hz, f_hi = r->points[r->n - 1].f_hz;
     char marks_f[2048], marks_t[2048], script[8192];
