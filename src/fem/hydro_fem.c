@@ -52,7 +52,8 @@ typedef struct fem_workspace {
     int rlwork;
     /* split (real parts, then imaginary parts) loads, solutions, residual and correction
      * (n_kept x 8), body loads and body values (n_body x 8) */
-    double *gs, *xs, *rs, *cs, *fbs, *vs;
+    double *gs, *xs, *rs, *cs, *fbs, *vs, *vs0;
+    int static_loads; /* gs, fbs, vs0 hold the radiation loads' columns */
     double *dtn_scaled, *dtn_block; /* c_m b_m[r] (N + 1 x n_r) and one side's R (n_r x n_r) */
     long n_fallback; /* frequencies solved with zsytrf after the real path's residual check */
     double t_system, t_factor, t_solve, t_post;
@@ -129,6 +130,7 @@ static void workspace_free(fem_workspace *w)
     lw_free(w->cs);
     lw_free(w->fbs);
     lw_free(w->vs);
+    lw_free(w->vs0);
     memset(w, 0, sizeof *w);
 }
 
@@ -189,12 +191,13 @@ static int workspace_init(lw_hydro_plan *p, fem_workspace *w, lw_error *err)
     w->cs = lw_malloc(8 * nk * sizeof *w->cs);
     w->fbs = lw_malloc(8 * nb * sizeof *w->fbs);
     w->vs = lw_malloc(8 * nb * sizeof *w->vs);
+    w->vs0 = lw_malloc(3 * nb * sizeof *w->vs0);
     size_t nr = (size_t)(p->sys->side[0].n_nodes > p->sys->side[1].n_nodes
                              ? p->sys->side[0].n_nodes : p->sys->side[1].n_nodes);
     w->dtn_scaled = lw_malloc((nr ? nr : 1) * (size_t)(N + 1) * sizeof *w->dtn_scaled);
     w->dtn_block = lw_malloc((nr ? nr * nr : 1) * sizeof *w->dtn_block);
     if (!w->ra || !w->ra_copy || !w->rwork || !w->ulow || !w->lowwork || !w->gs || !w->xs ||
-        !w->rs || !w->cs || !w->fbs || !w->vs || !w->dtn_scaled || !w->dtn_block)
+        !w->rs || !w->cs || !w->fbs || !w->vs || !w->vs0 || !w->dtn_scaled || !w->dtn_block)
         return lw_fail(err, LW_ENOMEM, "FEM plan workspace (kept system %zu): out of memory", nk);
     return LW_OK;
 }
@@ -590,7 +593,10 @@ static int execute_ws(lw_hydro_plan *p, fem_workspace *w, double omega, lw_hydro
             /* 2. the four loads, condensed (G = F_B - H F_b), split into real and imaginary
              * columns (the radiation loads are real) */
             double *G = w->gs, *Fb = w->fbs;
-            for (int j = 0; j < 4; ++j) {
+            /* the radiation loads' columns (0-2 real, 4-6 zero) do not depend on the
+             * frequency: made at the workspace's first frequency, kept in w->gs, w->fbs, and
+             * their Y_b f_b in w->vs0; each frequency makes the diffraction load's 3 and 7 */
+            for (int j = w->static_loads ? 3 : 0; j < 4; ++j) {
                 const double *real_load = j < 3 ? sys->body_load + (size_t)j * n : NULL;
                 for (int kk = 0; kk < nk; ++kk) {
                     int r = cd->kept_nodes[kk];
@@ -603,8 +609,14 @@ static int execute_ws(lw_hydro_plan *p, fem_workspace *w, double omega, lw_hydro
                     Fb[(size_t)nb * (4 + j) + q] = real_load ? 0.0 : cimag(rhs4[r]);
                 }
             }
-            if (nb > 0)
-                lw_dense_real_gemm(0, nk, 8, nb, -1.0, cd->H, nk, Fb, nb, 1.0, G, nk);
+            if (nb > 0 && !w->static_loads) {
+                lw_dense_real_gemm(0, nk, 3, nb, -1.0, cd->H, nk, Fb, nb, 1.0, G, nk);
+                lw_dense_real_gemm(0, nb, 3, nb, 1.0, cd->Yb, nb, Fb, nb, 0.0, w->vs0, nb);
+            }
+            w->static_loads = 1;
+            for (int c = 3; c < 8 && nb > 0; c += 4)
+                lw_dense_real_gemm(0, nk, 1, nb, -1.0, cd->H, nk, Fb + (size_t)nb * c, nb, 1.0,
+                                   G + (size_t)nk * c, nk);
             /* 3. the real factorisation and the Woodbury solve, accepted on its residual */
             solved = lowrank_solve(w, nk, &residual, &t2);
             if (solved) {
@@ -612,7 +624,11 @@ static int execute_ws(lw_hydro_plan *p, fem_workspace *w, double omega, lw_hydro
                 const double *X = w->xs;
                 double *V = w->vs;
                 if (nb > 0) {
-                    lw_dense_real_gemm(0, nb, 8, nb, 1.0, cd->Yb, nb, Fb, nb, 0.0, V, nb);
+                    memcpy(V, w->vs0, 3 * (size_t)nb * sizeof *V);
+                    memset(V + 3 * (size_t)nb, 0, 5 * (size_t)nb * sizeof *V);
+                    for (int c = 3; c < 8; c += 4)
+                        lw_dense_real_gemm(0, nb, 1, nb, 1.0, cd->Yb, nb, Fb + (size_t)nb * c,
+                                           nb, 0.0, V + (size_t)nb * c, nb);
                     lw_dense_real_gemm(1, nb, 8, nk, -1.0, cd->H, nk, X, nk, 1.0, V, nb);
                 }
                 for (int j = 0; j < 4; ++j) {
