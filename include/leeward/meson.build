@@ -6,7 +6,7 @@ lw_version_h = configure_file(input : 'version.h.in', output : 'version.h',
 install_headers(
   'leeward.h', 'error.h', 'lw_error.h', 'lw_alloc.h', 'hydro.h', 'hydro_types.h', 'hydro_fem.h',
   'hydro_output.h', 'water.h', 'mesh.h', 'mesh_gen.h', 'eigen.h', 'progress.h', 'spectrum.h', 'case.h',
-  'case_yaml.h', 'mooring.h', 'catenary.h', 'motion.h', 'body.h', 'wavefield.h',
+  'case_yaml.h', 'lw_runner.h', 'mooring.h', 'catenary.h', 'motion.h', 'body.h', 'wavefield.h',
   'seastate_components.h', 'transmission.h', 'terminal.h', 'downtime.h', 'climate.h',
   'criteria.h', 'analysis.h', 'pipeline.h',
   subdir : 'leeward')

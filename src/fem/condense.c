@@ -137,6 +137,9 @@ static int condense_block(const condense_job *job, long first, int count, double
     if (!x || cm->status < CHOLMOD_OK) {
         if (x)
             cholmod_l_free_dense(&x, cm);
+        if (cm->status == CHOLMOD_OUT_OF_MEMORY)
+            return lw_fail(err, LW_ENOMEM, "condensation: out of memory (CHOLMOD solve, %zu "
+                           "interior nodes)", ni);
         return lw_fail(err, LW_ENUMERIC, "condensation: CHOLMOD solve failed (status %d)",
                        cm->status);
     }
@@ -207,8 +210,8 @@ static void *condense_worker(void *arg_)
 }
 
 /* The Cholesky factors of the interior matrix (CSC, both triangles stored), or NULL when
- * CHOLMOD cannot factorise it (not positive definite, out of memory): the caller uses
- * UMFPACK then.  cm is started by the caller. */
+ * CHOLMOD cannot factorise it: not positive definite (the caller uses UMFPACK then) or out
+ * of memory (cm->status CHOLMOD_OUT_OF_MEMORY: the caller fails with LW_ENOMEM).  cm is started by the caller. */
 static cholmod_factor *cholesky(long ni, long *ptr, long *row, double *val, cholmod_common *cm)
 {
     cm->print = 0;
@@ -389,6 +392,12 @@ static int condensed_create(lw_condensed **cond, const lw_fem_system *sys, int t
             ii_ptr[ic + 1] = q;
         }
         chol = use_lu ? NULL : cholesky(ni, ii_ptr, ii_row, ii_val, &cm);
+        if (!chol && cm.status == CHOLMOD_OUT_OF_MEMORY) {
+            /* out of memory is an error, not a reason to try UMFPACK (which needs more) */
+            status = lw_fail(err, LW_ENOMEM, "condensation: out of memory (Cholesky factors of "
+                             "the interior Laplacian, %d nodes)", ni);
+            goto fail;
+        }
         if (!chol && (status = lw_splu_real_factor(&num, ni, ii_ptr, ii_row, ii_val, err)) < 0) {
             lw_error_prefix(err, "interior Laplacian (%d nodes): ", ni);
             goto fail;
