@@ -91,11 +91,25 @@ void lw_downtime_params_defaults(lw_downtime_params *p);
 int lw_downtime_params_validate(const lw_downtime_params *p, lw_error *err);
 
 /* One sea state's response at the berth: variances of the first-order and low-frequency
- * parts of the six motions (m^2, deg^2) and their mean zero-crossing periods (s). */
+ * parts of the six motions (m^2, deg^2) and their mean zero-crossing periods (s).  With
+ * has_cov (the transfer functions), also the covariance matrices of q = (surge m, sway m,
+ * yaw rad) of each part and their second moments (the same times omega^2): the line and
+ * fender loads' statistics then follow from their own transfer functions (dT/dq . X), the
+ * signs and phases between the motions included; without (the node scheme) the loads use the
+ * bound sigma <= sum_j |dT/dq_j| sigma_j. */
 typedef struct lw_dt_response {
     double var1[LW_DT_N_MOTIONS], varlf[LW_DT_N_MOTIONS];
     double tz1[LW_DT_N_MOTIONS], tzlf[LW_DT_N_MOTIONS];
+    int has_cov;
+    double cov1[3][3], cov2_1[3][3], covlf[3][3], cov2lf[3][3];
 } lw_dt_response;
+/* The response's covariances from the terminal's moments (diagonal from var1 .. m2lf with yaw
+ * in rad, off-diagonal from cross1 .. cross2lf), has_cov set. */
+void lw_dt_response_covariances(lw_dt_response *r, const lw_terminal_moments *m);
+/* A load's standard deviation and mean zero-crossing period (s; 0 without energy) for the
+ * row of sensitivities g (per surge m, sway m, yaw rad), from the covariances:
+ * var = g^T (C_1 + C_lf) g, m2 = g^T (C2_1 + C2_lf) g, T_z = 2 pi sqrt(var / m2). */
+void lw_dt_load_statistics(const lw_dt_response *r, const double g[3], double *sd, double *tz);
 
 /* The mooring's load model, linear about the working point (terminal_mooring.c): per line
  * the pretension and dT/dq (q = surge m, sway m, yaw rad); per fender the preload and
@@ -117,6 +131,10 @@ typedef struct lw_dt_row_result {
     double tension_max, tension_sig; /* N: largest line's expected maximum, its T0 + 2 sigma */
     double fender_max, fender_sig;   /* N: largest fender's */
     double contact_loss;             /* largest P(fender force < 0) */
+    double line_sigma[LW_TERMINAL_N_LINES], fender_sigma[8]; /* N: each load's standard deviation */
+    double tension_sd, fender_sd;    /* N: those of the largest line and fender above */
+    int loads_bound;                 /* 1: the loads' sigma is the bound sum_j |dT/dq_j| sigma_j
+                                        (node scheme: no covariances), 0: response statistics */
     int governing;                   /* criterion of the largest ratio (-1: none) */
     int exceeded;                    /* any ratio > 1 */
 } lw_dt_row_result;

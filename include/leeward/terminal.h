@@ -351,6 +351,10 @@ typedef struct lw_terminal_moments {
     /* first-order and low-frequency variances of the six motions (m^2; roll, pitch, yaw
      * deg^2) and their second moments (the same times omega^2, rad^2/s^2) */
     double var1[6], m2_1[6], varlf[6], m2lf[6];
+    /* the covariances of the horizontal motions, first order and low frequency, and their
+     * second moments (times omega^2): pairs surge-sway, surge-yaw, sway-yaw, SI units (m^2,
+     * m rad): the line and fender loads' statistics (downtime) */
+    double cross1[3], cross2_1[3], crosslf[3], cross2lf[3];
     unsigned flags; /* the row's wave-field validity warnings (its K_t, K_r) */
 } lw_terminal_moments;
 /* One sea state (hs, tp) of bin amplitudes amp (lw_terminal_grid_amplitudes). */

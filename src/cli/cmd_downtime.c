@@ -82,10 +82,18 @@ static void summarise(const lw_case *c, const lw_climate *cl, const lw_downtime_
                        "by up to 15-27 %% in the measured case (README.md, 'Downtime'); raise "
                        "downtime.tp_nodes for nodes <= 2 s apart",
                        r->n_nodes, r->nodes_tp[1] - r->nodes_tp[0]);
-    lw_summary_add(s, LW_SUMMARY_WARNINGS,
-                   "- downtime: line and fender load spreads are bounded by the sum of the "
-                   "surge, sway and yaw parts (their covariances are not computed): "
-                   "conservative; no mean drift offset");
+    if (r->scheme == LW_DT_SCHEME_NODES)
+        lw_summary_add(s, LW_SUMMARY_WARNINGS,
+                       "- downtime: spread climate (node scheme, no transfer functions): line and "
+                       "fender load spreads are bounded by the sum of the surge, sway and yaw "
+                       "parts (their covariances are not computed): conservative; no mean drift "
+                       "offset");
+    else
+        lw_summary_add(s, LW_SUMMARY_WARNINGS,
+                       "- downtime: line and fender loads are response statistics of their own "
+                       "transfer functions (dT/dq . X, first order and low frequency, covariances "
+                       "of surge, sway, yaw included), linearised about the pretension; no mean "
+                       "drift offset (the terminal computes none)");
     if (!r->criteria.used[LW_DT_CRIT_WIRE])
         lw_summary_add(s, LW_SUMMARY_WARNINGS, "- downtime: steel wire limit %s",
                        r->criteria.source[LW_DT_CRIT_WIRE]);

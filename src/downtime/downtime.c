@@ -173,6 +173,46 @@ void lw_dt_criteria_init(lw_dt_criteria *c, const lw_downtime_params *p, const l
 }
 
 /* ---- one row ---- */
+void lw_dt_response_covariances(lw_dt_response *r, const lw_terminal_moments *m)
+{
+    /* q index -> terminal mode: surge 0, sway 1, yaw 5; the moments' yaw is in deg */
+    static const int mode[3] = {0, 1, 5};
+    static const int pair[3][3] = {{-1, 0, 1}, {0, -1, 2}, {1, 2, -1}};
+    const double rad = M_PI / 180.0;
+    for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) {
+            if (a == b) {
+                double sc = a == 2 ? rad * rad : 1.0;
+                r->cov1[a][a] = m->var1[mode[a]] * sc;
+                r->cov2_1[a][a] = m->m2_1[mode[a]] * sc;
+                r->covlf[a][a] = m->varlf[mode[a]] * sc;
+                r->cov2lf[a][a] = m->m2lf[mode[a]] * sc;
+            } else {
+                int c = pair[a][b];
+                r->cov1[a][b] = m->cross1[c];
+                r->cov2_1[a][b] = m->cross2_1[c];
+                r->covlf[a][b] = m->crosslf[c];
+                r->cov2lf[a][b] = m->cross2lf[c];
+            }
+        }
+    r->has_cov = 1;
+}
+
+void lw_dt_load_statistics(const lw_dt_response *r, const double g[3], double *sd, double *tz)
+{
+    double v = 0, m2 = 0;
+    for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) {
+            v += g[a] * g[b] * (r->cov1[a][b] + r->covlf[a][b]);
+            m2 += g[a] * g[b] * (r->cov2_1[a][b] + r->cov2lf[a][b]);
+        }
+    /* a quadratic form of covariance matrices: >= 0 up to round-off */
+    v = fmax(v, 0.0);
+    m2 = fmax(m2, 0.0);
+    *sd = sqrt(v);
+    *tz = v > 0 && m2 > 0 ? 2 * M_PI * sqrt(v / m2) : 0.0;
+}
+
 void lw_dt_evaluate(const lw_dt_criteria *crit, const lw_dt_loads *loads, double duration_s,
                     const lw_dt_response *r, lw_dt_row_result *out)
 {
@@ -191,33 +231,50 @@ void lw_dt_evaluate(const lw_dt_criteria *crit, const lw_dt_loads *loads, double
         out->max[m] = crit->peak_to_peak[m] ? 2.0 * amax : amax;
         out->ratio[m] = crit->used[m] ? out->max[m] / crit->limit[m] : NAN;
     }
-    /* loads: q = (surge, sway, yaw in rad); the motions' covariances are not part of the
-     * terminal's results, so the standard deviation of a linear combination is bounded by
-     * the sum of its parts (fully correlated, worst sign): conservative */
+    /* loads: q = (surge, sway, yaw in rad).  With the covariances (transfer functions) a
+     * load's transfer function is g . X(omega) per part, its variance g^T C g and its T_z its
+     * own (Rice); without them (node scheme) the standard deviation of the linear combination
+     * is bounded by the sum of its parts (fully correlated, worst sign: conservative, by
+     * Cauchy-Schwarz), with N of the fastest of surge, sway, yaw */
     double sq[3] = {sd[LW_DT_SURGE], sd[LW_DT_SWAY], sd[LW_DT_YAW] * M_PI / 180.0};
     double n_load = fmax(n_cross[LW_DT_SURGE], fmax(n_cross[LW_DT_SWAY], n_cross[LW_DT_YAW]));
-    double fac = lw_dt_expected_max_factor(n_load);
+    double fac_bound = lw_dt_expected_max_factor(n_load);
+    out->loads_bound = !r->has_cov;
     out->tension_max = 0;
     for (int i = 0; i < loads->n_lines; ++i) {
-        double s = 0;
-        for (int j = 0; j < 3; ++j)
-            s += fabs(loads->line_grad[i][j]) * sq[j];
+        double s = 0, fac = fac_bound;
+        if (r->has_cov) {
+            double tz;
+            lw_dt_load_statistics(r, loads->line_grad[i], &s, &tz);
+            fac = lw_dt_expected_max_factor(tz > 0 ? duration_s / tz : 2.0);
+        } else
+            for (int j = 0; j < 3; ++j)
+                s += fabs(loads->line_grad[i][j]) * sq[j];
+        out->line_sigma[i] = s;
         double tmax = loads->line_t0[i] + fac * s;
         if (tmax > out->tension_max) {
             out->tension_max = tmax;
             out->tension_sig = loads->line_t0[i] + 2.0 * s;
+            out->tension_sd = s;
         }
     }
     out->fender_max = 0;
     out->contact_loss = 0;
     for (int f = 0; f < loads->n_fenders; ++f) {
-        double s = 0;
-        for (int j = 0; j < 3; ++j)
-            s += fabs(loads->fender_grad[f][j]) * sq[j];
+        double s = 0, fac = fac_bound;
+        if (r->has_cov) {
+            double tz;
+            lw_dt_load_statistics(r, loads->fender_grad[f], &s, &tz);
+            fac = lw_dt_expected_max_factor(tz > 0 ? duration_s / tz : 2.0);
+        } else
+            for (int j = 0; j < 3; ++j)
+                s += fabs(loads->fender_grad[f][j]) * sq[j];
+        out->fender_sigma[f] = s;
         double fmaxv = loads->fender_p0 + fac * s;
         if (fmaxv > out->fender_max) {
             out->fender_max = fmaxv;
             out->fender_sig = loads->fender_p0 + 2.0 * s;
+            out->fender_sd = s;
         }
         /* one-sided fender: the linear model's force is Gaussian about the preload; the
          * fraction of the time it would pull (F < 0) is the contact-loss probability */
@@ -509,6 +566,8 @@ static int tf_item(tf_job *job, int item, double *cpu_tf, double *cpu_rows, lw_e
                 }
                 flags |= m.flags;
                 lw_dt_response resp;
+                memset(&resp, 0, sizeof resp);
+                lw_dt_response_covariances(&resp, &m);
                 for (int d = 0; d < LW_DT_N_MOTIONS; ++d) {
                     resp.var1[d] = m.var1[d];
                     resp.varlf[d] = m.varlf[d];
@@ -895,6 +954,7 @@ int lw_downtime_run(const lw_terminal_params *tp_in, const lw_downtime_params *d
             int h1 = r->n_hs_nodes > 1 ? h0 + 1 : h0;
             double h2 = row->hs * row->hs, h4 = h2 * h2;
             lw_dt_response resp;
+            memset(&resp, 0, sizeof resp); /* has_cov 0: the loads' bound */
             for (int m = 0; m < LW_DT_N_MOTIONS; ++m) {
                 /* in T_p: monotone cubic over the T_p nodes at each of the two H_s nodes;
                  * in H_s: linear between them */

@@ -69,7 +69,8 @@ static int write_by_sea_state(const char *dir, const lw_climate *climate,
     for (int c = 0; c < LW_DT_MAX_CRITERIA; ++c)
         n += (size_t)snprintf(header + n, sizeof header - n, ",ratio_%s", lw_dt_criterion_names[c]);
     snprintf(header + n, sizeof header - n,
-             ",tension_sig,tension_max,fender_sig,fender_max,contact_loss_probability");
+             ",tension_sig,tension_max,fender_sig,fender_max,contact_loss_probability"
+             ",tension_sd,fender_sd,load_statistics");
     lw_csv *csv = NULL;
     LW_TRY(lw_csv_open(&csv, dir, "downtime_by_sea_state.csv", header, err));
     for (int l = 0; l < r->n_layouts; ++l) {
@@ -108,6 +109,9 @@ static int write_by_sea_state(const char *dir, const lw_climate *climate,
             TRY_ROW(lw_csv_num(csv, o->fender_sig));
             TRY_ROW(lw_csv_num(csv, o->fender_max));
             TRY_ROW(lw_csv_num(csv, o->contact_loss));
+            TRY_ROW(lw_csv_num(csv, o->tension_sd));
+            TRY_ROW(lw_csv_num(csv, o->fender_sd));
+            TRY_ROW(lw_csv_str(csv, o->loads_bound ? "bound" : "response"));
             TRY_ROW(lw_csv_end_row(csv));
         }
     }

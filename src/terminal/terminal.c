@@ -1586,6 +1586,11 @@ int lw_terminal_grid_amplitudes(const lw_sea_state *sea, int n, double f_lo, dou
     return LW_OK;
 }
 
+/* the horizontal motions' pairs of the cross terms (lw_terminal_moments.cross1): surge-sway,
+ * surge-yaw, sway-yaw (modes 0, 1, 5), in m and rad */
+static const int cross_a[3] = {0, 0, 1}, cross_b[3] = {1, 5, 5};
+#define TF_R_STRIDE 18
+#define TF_G_OUT 9 /* G's outputs: the six modes' auto terms and the three cross terms */
 struct lw_terminal_tf {
     const lw_terminal_group *grp;
     const lw_terminal_params *p;
@@ -1600,7 +1605,8 @@ struct lw_terminal_tf {
     double *omega;        /* [n] rad/s */
     double complex *h3;   /* [j * 6 + d]: H_0's roll column */
     double complex *xi0;  /* [((k * n + j) * 4 + part) * 6 + d]: H_0 F_part per unit amplitude */
-    double *R;            /* [(k * npairs + pair) * 12 + d]: R_jq (d < 6) and with mu^2 (6 + d) */
+    double *R;            /* [(k * npairs + pair) * TF_R_STRIDE + d]: R_jq (d < 6), with mu^2
+                           * (6 + d), and the horizontal cross terms (12 + c, with mu^2 15 + c) */
     size_t npairs;
     unsigned flags;
 };
@@ -1650,8 +1656,8 @@ static void open_part(double k, double theta, double x, double y, int part, lw_l
  * dB = roll_linear omega + roll_equivalent; fills the variances and second moments of the six
  * motions and the converged roll_linear, roll_equivalent */
 static int roll_solve(const lw_terminal_tf *t, const double complex *xi0c, const double *amp,
-                      int first, int last, double var[6], double m2[6], double *lin_out,
-                      double *eq_out, lw_error *err)
+                      int first, int last, double var[6], double m2[6], double cross[3],
+                      double cross2[3], double *lin_out, double *eq_out, lw_error *err)
 {
     lw_lin_iteration it;
     lw_lin_iteration_init(&it, 1, NULL, 0, 0);
@@ -1683,17 +1689,26 @@ static int roll_solve(const lw_terminal_tf *t, const double complex *xi0c, const
     const double deg = 180.0 / M_PI;
     for (int d = 0; d < 6; ++d)
         var[d] = m2[d] = 0;
+    for (int c = 0; c < 3; ++c)
+        cross[c] = cross2[c] = 0;
     for (int j = first; j < last; ++j) {
         double om = t->omega[j];
         double complex z = I * om * (lin * om + eq);
         const double complex *x0 = xi0c + 6 * j, *h = t->h3 + 6 * j;
-        double complex s = z * x0[3] / (1.0 - z * h[3]);
+        double complex s = z * x0[3] / (1.0 - z * h[3]), xs[6];
         for (int d = 0; d < 6; ++d) {
             double complex x = amp[j] * (x0[d] + h[d] * s);
             double sc = d >= 3 ? deg : 1.0;
             double v = 0.5 * creal(x * conj(x)) * sc * sc;
+            xs[d] = x;
             var[d] += v;
             m2[d] += v * om * om;
+        }
+        /* the co-spectrum Re(x_a conj(x_b)) / 2 of the pair: the covariance (SI units) */
+        for (int c = 0; c < 3; ++c) {
+            double v = 0.5 * creal(xs[cross_a[c]] * conj(xs[cross_b[c]]));
+            cross[c] += v;
+            cross2[c] += v * om * om;
         }
     }
     *lin_out = lin;
@@ -1736,7 +1751,7 @@ static int transfer_node(lw_terminal_tf *t, const double stiffness[3][3],
     double complex *Fslot = lw_malloc((size_t)(nsl > 0 ? nsl : 1) * 6 * sizeof *Fslot);
     double *slot_eta = lw_malloc((size_t)(nsl > 0 ? nsl : 1) * 2 * sizeof *slot_eta);
     double complex *Q = lw_malloc(t->npairs * 6 * sizeof *Q);
-    double complex *G = lw_calloc((size_t)n * 2 * 216, sizeof *G); /* [(line * 2 + moment) * 216 + d * 36 + r * 6 + c] */
+    double complex *G = lw_calloc((size_t)n * 2 * TF_G_OUT * 36, sizeof *G); /* [(line * 2 + moment) * TF_G_OUT * 36 + d * 36 + r * 6 + c] */
     stencil_parts *scratch = lw_malloc((size_t)(LONG_WAVE_POINTS + 1) * sizeof *scratch);
     if (!wf1 || !part || !wfl || !wstrip || !kyr || !ky || !xs || !amp || !xi0c || !Fslot ||
         !slot_eta || !Q || !G || !scratch) {
@@ -1803,7 +1818,9 @@ static int transfer_node(lw_terminal_tf *t, const double stiffness[3][3],
         if (status < 0)
             goto done;
         combine_parts(t, k, T, kr, 0, n, xi0c);
-        status = roll_solve(t, xi0c, amp, first, last, var, m2, &mm.roll_linear, &mm.roll_equivalent, err);
+        double cross_unused[3], cross2_unused[3];
+        status = roll_solve(t, xi0c, amp, first, last, var, m2, cross_unused, cross2_unused,
+                            &mm.roll_linear, &mm.roll_equivalent, err);
         if (status < 0)
             goto done;
     }
@@ -1887,16 +1904,19 @@ static int transfer_node(lw_terminal_tf *t, const double stiffness[3][3],
             for (int r = 0; r < 6; ++r)
                 H[r][c] = col[r];
         }
-        for (int d = 0; d < 6; ++d) {
-            double sc = d >= 3 ? deg : 1.0, base = dmu * sc * sc;
+        for (int d = 0; d < TF_G_OUT; ++d) {
+            /* d < 6: mode d's auto term (deg for rotations); d >= 6: the cross term of the
+             * pair cross_a, cross_b (SI units) */
+            int da = d < 6 ? d : cross_a[d - 6], db = d < 6 ? d : cross_b[d - 6];
+            double sc = d >= 3 && d < 6 ? deg : 1.0, base = dmu * sc * sc;
             for (int r = 0; r < 6; ++r)
                 for (int c = 0; c < 6; ++c) {
-                    double complex h = H[d][r] * conj(H[d][c]) * base;
+                    double complex h = H[da][r] * conj(H[db][c]) * base;
                     size_t o = (size_t)d * 36 + 6 * r + c;
-                    G[((size_t)n0 * 2 + 0) * 216 + o] += (1 - wgt) * h;
-                    G[((size_t)n0 * 2 + 1) * 216 + o] += (1 - wgt) * h * mu * mu;
-                    G[((size_t)n1_ * 2 + 0) * 216 + o] += wgt * h;
-                    G[((size_t)n1_ * 2 + 1) * 216 + o] += wgt * h * mu * mu;
+                    G[((size_t)n0 * 2 + 0) * TF_G_OUT * 36 + o] += (1 - wgt) * h;
+                    G[((size_t)n0 * 2 + 1) * TF_G_OUT * 36 + o] += (1 - wgt) * h * mu * mu;
+                    G[((size_t)n1_ * 2 + 0) * TF_G_OUT * 36 + o] += wgt * h;
+                    G[((size_t)n1_ * 2 + 1) * TF_G_OUT * 36 + o] += wgt * h * mu * mu;
                 }
         }
     }
@@ -1905,15 +1925,15 @@ static int transfer_node(lw_terminal_tf *t, const double stiffness[3][3],
         for (int q = 0; q < j; ++q) {
             size_t pi = (size_t)j * (j - 1) / 2 + q;
             const double complex *Qp = Q + 6 * pi;
-            double *Rp = t->R + ((size_t)k * t->npairs + pi) * 12;
+            double *Rp = t->R + ((size_t)k * t->npairs + pi) * TF_R_STRIDE;
             int line = (int)lround((comps->omega[j] - comps->omega[q]) / dom);
             if (line < 1)
                 line = 1;
             if (line > n_lines)
                 line = n_lines;
-            for (int mo = 0; mo < 2; ++mo)
+            for (int mo = 0; mo < 2; ++mo) {
                 for (int d = 0; d < 6; ++d) {
-                    const double complex *Gd = G + ((size_t)line * 2 + mo) * 216 + (size_t)d * 36;
+                    const double complex *Gd = G + ((size_t)line * 2 + mo) * TF_G_OUT * 36 + (size_t)d * 36;
                     double s = 0;
                     for (int r = 0; r < 6; ++r) {
                         s += creal(Qp[r] * conj(Qp[r])) * creal(Gd[7 * r]);
@@ -1922,6 +1942,16 @@ static int transfer_node(lw_terminal_tf *t, const double stiffness[3][3],
                     }
                     Rp[6 * mo + d] = 0.5 * s / dom;
                 }
+                /* cross terms: Re sum_rc Q_r conj(Q_c) H_ar conj(H_bc), G not Hermitian */
+                for (int c3 = 0; c3 < 3; ++c3) {
+                    const double complex *Gd = G + ((size_t)line * 2 + mo) * TF_G_OUT * 36 + (size_t)(6 + c3) * 36;
+                    double s = 0;
+                    for (int r = 0; r < 6; ++r)
+                        for (int c = 0; c < 6; ++c)
+                            s += creal(Qp[r] * conj(Qp[c]) * Gd[6 * r + c]);
+                    Rp[12 + 3 * mo + c3] = 0.5 * s / dom;
+                }
+            }
         }
 done:
     lw_free(wf1);
@@ -2005,7 +2035,7 @@ int lw_terminal_transfer_create(const lw_terminal_group *grp, const double stiff
     t->omega = lw_malloc((size_t)n * sizeof *t->omega);
     t->h3 = lw_malloc((size_t)n * 6 * sizeof *t->h3);
     t->xi0 = lw_malloc((size_t)n_nodes * n * 24 * sizeof *t->xi0);
-    t->R = lw_malloc((size_t)n_nodes * t->npairs * 12 * sizeof *t->R);
+    t->R = lw_malloc((size_t)n_nodes * t->npairs * TF_R_STRIDE * sizeof *t->R);
     H0 = lw_malloc((size_t)n * 36 * sizeof *H0);
     if (!t->omega || !t->h3 || !t->xi0 || !t->R || !H0) {
         status = lw_fail(err, LW_ENOMEM, "terminal transfer: out of memory (%d bins, %d nodes)", n,
@@ -2079,19 +2109,19 @@ int lw_terminal_transfer_eval(const lw_terminal_tf *t, const double *amp, int fi
         if (!(we > 0))
             continue;
         int k = e ? kb : ka;
-        double var[6], m2[6], lin, eq;
+        double var[6], m2[6], cr[3], cr2[3], lin, eq;
         combine_parts(t, k, c.transmission, c.coast_reflection, first, last, buf);
-        status = roll_solve(t, buf, amp, first, last, var, m2, &lin, &eq, err);
+        status = roll_solve(t, buf, amp, first, last, var, m2, cr, cr2, &lin, &eq, err);
         if (status < 0)
             break;
-        double lf[12] = {0};
+        double lf[TF_R_STRIDE] = {0};
         for (int j = first + 1; j < last; ++j) {
             double aj = amp[j] * amp[j];
-            const double *Rp = t->R + ((size_t)k * t->npairs + (size_t)j * (j - 1) / 2) * 12;
+            const double *Rp = t->R + ((size_t)k * t->npairs + (size_t)j * (j - 1) / 2) * TF_R_STRIDE;
             for (int q = first; q < j; ++q) {
                 double wq = aj * amp[q] * amp[q];
-                const double *rq = Rp + 12 * (size_t)q;
-                for (int d = 0; d < 12; ++d)
+                const double *rq = Rp + TF_R_STRIDE * (size_t)q;
+                for (int d = 0; d < TF_R_STRIDE; ++d)
                     lf[d] += wq * rq[d];
             }
         }
@@ -2100,6 +2130,12 @@ int lw_terminal_transfer_eval(const lw_terminal_tf *t, const double *amp, int fi
             out->m2_1[d] += we * m2[d];
             out->varlf[d] += we * lf[d];
             out->m2lf[d] += we * lf[6 + d];
+        }
+        for (int c3 = 0; c3 < 3; ++c3) {
+            out->cross1[c3] += we * cr[c3];
+            out->cross2_1[c3] += we * cr2[c3];
+            out->crosslf[c3] += we * lf[12 + c3];
+            out->cross2lf[c3] += we * lf[15 + c3];
         }
     }
     if (buf != xi0c)
