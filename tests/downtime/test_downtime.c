@@ -338,6 +338,151 @@ static void test_pianc_table(void)
 }
 
 /* a one-row climate equals the terminal's own statistics for that sea state */
+
+/* a load's statistics from the covariances against a direct quadrature written here: random
+ * complex transfer vectors x_j of (surge, sway, yaw) per bin, the covariances assembled as
+ * sum_j Re(x_a conj(x_b)) / 2, and the variance of g . X as sum_j |g . x_j|^2 / 2 (the load's
+ * own transfer function); a single-motion row reduces to |g_j| sigma_j exactly; the bound
+ * sum_j |g_j| sigma_j (Cauchy-Schwarz) is never below it */
+static void test_load_statistics(void)
+{
+    enum { NB = 40 };
+    double complex x1[NB][3], xl[NB][3];
+    double om1[NB], oml[NB];
+    for (int j = 0; j < NB; ++j) {
+        om1[j] = 0.3 + 0.02 * j;
+        oml[j] = 0.01 + 0.002 * j;
+        for (int a = 0; a < 3; ++a) {
+            double sc = a == 2 ? 0.01 : 1.0; /* yaw in rad */
+            x1[j][a] = sc * (gaussian() + I * gaussian()) * 0.1;
+            xl[j][a] = sc * (gaussian() + I * gaussian()) * 0.2;
+        }
+    }
+    /* the terminal's moments: diagonal in m^2 and deg^2, cross terms in SI */
+    lw_terminal_moments m;
+    memset(&m, 0, sizeof m);
+    static const int mode[3] = {0, 1, 5};
+    static const int pa[3] = {0, 0, 1}, pb[3] = {1, 2, 2};
+    const double deg = 180.0 / M_PI;
+    for (int j = 0; j < NB; ++j) {
+        for (int a = 0; a < 3; ++a) {
+            double sc = a == 2 ? deg * deg : 1.0;
+            double v1 = 0.5 * creal(x1[j][a] * conj(x1[j][a])) * sc;
+            double vl = 0.5 * creal(xl[j][a] * conj(xl[j][a])) * sc;
+            m.var1[mode[a]] += v1;
+            m.m2_1[mode[a]] += v1 * om1[j] * om1[j];
+            m.varlf[mode[a]] += vl;
+            m.m2lf[mode[a]] += vl * oml[j] * oml[j];
+        }
+        for (int c = 0; c < 3; ++c) {
+            double v1 = 0.5 * creal(x1[j][pa[c]] * conj(x1[j][pb[c]]));
+            double vl = 0.5 * creal(xl[j][pa[c]] * conj(xl[j][pb[c]]));
+            m.cross1[c] += v1;
+            m.cross2_1[c] += v1 * om1[j] * om1[j];
+            m.crosslf[c] += vl;
+            m.cross2lf[c] += vl * oml[j] * oml[j];
+        }
+    }
+    lw_dt_response r;
+    memset(&r, 0, sizeof r);
+    lw_dt_response_covariances(&r, &m);
+    for (int d = 0; d < 6; ++d) {
+        r.var1[d] = m.var1[d];
+        r.varlf[d] = m.varlf[d];
+        r.tz1[d] = m.var1[d] > 0 ? 2 * M_PI * sqrt(m.var1[d] / m.m2_1[d]) : 0;
+        r.tzlf[d] = m.varlf[d] > 0 ? 2 * M_PI * sqrt(m.varlf[d] / m.m2lf[d]) : 0;
+    }
+    const double g[3] = {-3.1e5, 2.2e5, 4.0e7}; /* N/m, N/m, N/rad */
+    double v = 0, m2 = 0;
+    for (int j = 0; j < NB; ++j) {
+        double complex l1 = 0, ll = 0;
+        for (int a = 0; a < 3; ++a) {
+            l1 += g[a] * x1[j][a];
+            ll += g[a] * xl[j][a];
+        }
+        v += 0.5 * creal(l1 * conj(l1)) + 0.5 * creal(ll * conj(ll));
+        m2 += 0.5 * creal(l1 * conj(l1)) * om1[j] * om1[j] + 0.5 * creal(ll * conj(ll)) * oml[j] * oml[j];
+    }
+    double sd, tz;
+    lw_dt_load_statistics(&r, g, &sd, &tz);
+    CHECK_CLOSE("load sigma = sqrt(sum |g . x_j|^2 / 2) of its own transfer function", sd, sqrt(v), 1e-12, 0);
+    CHECK_CLOSE("load T_z = 2 pi sqrt(m0 / m2) of its own transfer function", tz, 2 * M_PI * sqrt(v / m2), 1e-12, 0);
+    /* one line with this row: lw_dt_evaluate's sigma and expected maximum (its own N) */
+    lw_downtime_params dp;
+    lw_downtime_params_defaults(&dp);
+    lw_dt_loads loads;
+    memset(&loads, 0, sizeof loads);
+    loads.n_lines = 3;
+    loads.tail_mbl = 1e7;
+    loads.line_t0[0] = 2e5;
+    memcpy(loads.line_grad[0], g, sizeof g);
+    /* single motions: sway alone, yaw alone (its variance in deg^2: the conversion) */
+    loads.line_grad[1][1] = g[1];
+    loads.line_grad[2][2] = g[2];
+    loads.n_fenders = 1;
+    loads.fender_p0 = 1e5;
+    loads.fender_grad[0][1] = -2e6;
+    loads.fender_grad[0][2] = -2e6 * 30.0;
+    lw_dt_criteria crit;
+    lw_dt_criteria_init(&crit, &dp, &loads);
+    const double D = 3 * 3600.0;
+    lw_dt_row_result out, bound;
+    lw_dt_evaluate(&crit, &loads, D, &r, &out);
+    CHECK("response statistics, not the bound", out.loads_bound == 0);
+    CHECK_CLOSE("line sigma in the row = the direct quadrature", out.line_sigma[0], sqrt(v), 1e-12, 0);
+    CHECK_CLOSE("sway alone: |dT/dsway| sigma_sway", out.line_sigma[1],
+                fabs(g[1]) * sqrt(m.var1[1] + m.varlf[1]), 1e-13, 0);
+    CHECK_CLOSE("yaw alone: |dT/dyaw| sigma_yaw (deg -> rad)", out.line_sigma[2],
+                fabs(g[2]) * sqrt(m.var1[5] + m.varlf[5]) / deg, 1e-13, 0);
+    double tmax0 = loads.line_t0[0] + sqrt(v) * lw_dt_expected_max_factor(D / tz);
+    CHECK("largest line identified", out.tension_max >= tmax0 * (1 - 1e-12));
+    /* the fender: F = P - k_f (sway + x_f yaw), contact loss Phi(-P / sigma_F) with the new sigma */
+    double vf = 0;
+    for (int j = 0; j < NB; ++j) {
+        double complex f1 = loads.fender_grad[0][1] * x1[j][1] + loads.fender_grad[0][2] * x1[j][2];
+        double complex fl = loads.fender_grad[0][1] * xl[j][1] + loads.fender_grad[0][2] * xl[j][2];
+        vf += 0.5 * creal(f1 * conj(f1)) + 0.5 * creal(fl * conj(fl));
+    }
+    CHECK_CLOSE("fender sigma = the direct quadrature", out.fender_sigma[0], sqrt(vf), 1e-12, 0);
+    CHECK_CLOSE("contact loss Phi(-P / sigma_F) with the new sigma", out.contact_loss,
+                0.5 * erfc(loads.fender_p0 / sqrt(vf) / sqrt(2.0)), 1e-12, 0);
+    /* the same row without covariances: the bound, never below */
+    lw_dt_response rb = r;
+    rb.has_cov = 0;
+    lw_dt_evaluate(&crit, &loads, D, &rb, &bound);
+    CHECK("no covariances: the bound is used", bound.loads_bound == 1);
+    for (int i = 0; i < 3; ++i)
+        CHECK("bound >= response sigma (Cauchy-Schwarz)", bound.line_sigma[i] >= out.line_sigma[i] * (1 - 1e-12));
+    CHECK("bound >= response sigma, fender", bound.fender_sigma[0] >= out.fender_sigma[0] * (1 - 1e-12));
+    CHECK_CLOSE("single motion: the bound is exact", bound.line_sigma[1], out.line_sigma[1], 1e-13, 0);
+    CHECK("three motions, random phases: the bound is strict", bound.line_sigma[0] > 1.01 * out.line_sigma[0]);
+}
+
+
+/* the bound sum_j |dT/dq_j| sigma_j from a row's own motion significant values (the test's
+ * assembly): every line and fender of every row of r must be at or below it */
+static void check_bound_every_row(const char *what, const lw_downtime_result *r)
+{
+    int bad = 0, n = 0;
+    const double rad = M_PI / 180.0;
+    for (size_t k = 0; k < (size_t)r->n_layouts * r->n_rows; ++k) {
+        const lw_dt_row_result *o = &r->rows[k];
+        double sq[3] = {o->sig[LW_DT_SURGE] / 4, o->sig[LW_DT_SWAY] / 4, o->sig[LW_DT_YAW] / 4 * rad};
+        for (int i = 0; i < r->loads.n_lines + r->loads.n_fenders; ++i) {
+            const double *g = i < r->loads.n_lines ? r->loads.line_grad[i]
+                                                   : r->loads.fender_grad[i - r->loads.n_lines];
+            double s = i < r->loads.n_lines ? o->line_sigma[i]
+                                                                  : o->fender_sigma[i - r->loads.n_lines];
+            double b = fabs(g[0]) * sq[0] + fabs(g[1]) * sq[1] + fabs(g[2]) * sq[2];
+            bad += !(s >= 0 && s <= b * (1 + 1e-9));
+            n++;
+        }
+    }
+    char msg[160];
+    snprintf(msg, sizeof msg, "%s: every load's sigma <= sum |dT/dq_j| sigma_j (%d loads x rows, %d not)", what, n, bad);
+    CHECK(msg, bad == 0 && n > 0);
+}
+
 static void test_one_row_equals_terminal(void)
 {
     lw_terminal_params p;
@@ -383,6 +528,68 @@ static void test_one_row_equals_terminal(void)
     CHECK_CLOSE("pitch 4 sqrt(m0)", o->sig[LW_DT_PITCH], row.pitch_sig_deg, 1e-9, 0);
     CHECK_CLOSE("yaw 4 sqrt(m0)", o->sig[LW_DT_YAW], row.yaw_sig_deg, 1e-9, 0);
     CHECK("one exact node", r->n_nodes == 1 && r->nodes_exact && r->terminal_runs == 1);
+    /* the line tensions' sigma against the test's own assembly from the terminal's transfer
+     * set on the run's grid (its motion variances and the horizontal motions' covariances) and
+     * dT/dq: sigma_i^2 = sum_ab g_ia g_ib C_ab */
+    {
+        lw_terminal_group *g = NULL;
+        lw_terminal_tf *tf = NULL;
+        double hs_node = 2.5, tp_node = 13;
+        int ok = r->scheme == LW_DT_SCHEME_TRANSFER &&
+                 lw_terminal_group_create(&p, hull, 800, 2, 45.0, r->grid_n, r->grid_f_lo,
+                                          r->grid_df, &g, &err) == 0 &&
+                 lw_terminal_transfer_create(g, (const double (*)[3])K, 2, &p.shores[0], 1,
+                                             &hs_node, &tp_node, &tf, &err) == 0;
+        CHECK("transfer set of the one-row layout", ok);
+        double amp[LW_DT_MAX_GRID];
+        int first = 0, last = 0;
+        lw_sea_state sea = p.sea;
+        sea.hs = 2.5;
+        sea.tp = 13;
+        lw_terminal_moments mo;
+        memset(&mo, 0, sizeof mo);
+        ok = ok && lw_terminal_grid_amplitudes(&sea, r->grid_n, r->grid_f_lo, r->grid_df, amp,
+                                               &first, &last, &err) == 0 &&
+             lw_terminal_transfer_eval(tf, amp, first, last, 2.5, 13, &mo, &err) == 0;
+        CHECK("moments of the row", ok);
+        const double rad = M_PI / 180.0;
+        double C[3][3] = {{mo.var1[0] + mo.varlf[0], mo.cross1[0] + mo.crosslf[0], mo.cross1[1] + mo.crosslf[1]},
+                          {0, mo.var1[1] + mo.varlf[1], mo.cross1[2] + mo.crosslf[2]},
+                          {0, 0, (mo.var1[5] + mo.varlf[5]) * rad * rad}};
+        C[1][0] = C[0][1], C[2][0] = C[0][2], C[2][1] = C[1][2];
+        /* covariances are bounded by the variances (Cauchy-Schwarz, per part) */
+        CHECK("first-order covariances within sqrt(var_a var_b)",
+              fabs(mo.cross1[0]) <= sqrt(mo.var1[0] * mo.var1[1]) &&
+              fabs(mo.cross1[1]) <= sqrt(mo.var1[0] * mo.var1[5]) * rad &&
+              fabs(mo.cross1[2]) <= sqrt(mo.var1[1] * mo.var1[5]) * rad);
+        CHECK("low-frequency covariances within sqrt(var_a var_b)",
+              fabs(mo.crosslf[0]) <= sqrt(mo.varlf[0] * mo.varlf[1]) &&
+              fabs(mo.crosslf[1]) <= sqrt(mo.varlf[0] * mo.varlf[5]) * rad &&
+              fabs(mo.crosslf[2]) <= sqrt(mo.varlf[1] * mo.varlf[5]) * rad);
+        /* the sway-yaw correlation of a quartering sea is not negligible: the statistic
+         * differs from the bound here */
+        printf("  one row: correlations surge-sway %.3f, surge-yaw %.3f, sway-yaw %.3f (total)\n",
+               C[0][1] / sqrt(C[0][0] * C[1][1]), C[0][2] / sqrt(C[0][0] * C[2][2]),
+               C[1][2] / sqrt(C[1][1] * C[2][2]));
+        double worst = 0;
+        for (int i = 0; ok && i < r->loads.n_lines; ++i) {
+            const double *gi = r->loads.line_grad[i];
+            double v = 0;
+            for (int a2 = 0; a2 < 3; ++a2)
+                for (int b2 = 0; b2 < 3; ++b2)
+                    v += gi[a2] * gi[b2] * C[a2][b2];
+            char what[96];
+            snprintf(what, sizeof what, "line %d: sigma = sqrt(g^T C g) of the terminal's moments", i);
+            CHECK_CLOSE(what, o->line_sigma[i], sqrt(v), 1e-9, 0);
+            double b = fabs(gi[0]) * sqrt(C[0][0]) + fabs(gi[1]) * sqrt(C[1][1]) + fabs(gi[2]) * sqrt(C[2][2]);
+            worst = fmax(worst, sqrt(v) / b);
+        }
+        printf("  one row: line sigma / bound, largest %.3f\n", worst);
+        CHECK("one row: the response statistics, not the bound", o->loads_bound == 0);
+        lw_terminal_transfer_free(&tf);
+        lw_terminal_group_free(&g);
+    }
+    check_bound_every_row("one row", r);
     CHECK_CLOSE("downtime = 100 x [any exceeded]", r->layouts[0].downtime_pct, o->exceeded ? 100.0 : 0.0, 0, 1e-12);
     /* the expected maximum of surge from the terminal's significant value: peak-to-peak,
      * 2 sqrt(m0) factor(N) >= 2 x (H_s/4) sqrt(2 ln N) */
@@ -415,6 +622,8 @@ static void test_one_row_equals_terminal(void)
         CHECK_CLOSE("H_s node: roll 4 sqrt(m0) = the terminal's", r3->rows[k].sig[LW_DT_ROLL], direct.roll_sig_deg, 1e-9, 0);
         CHECK_CLOSE("H_s node: yaw 4 sqrt(m0) = the terminal's", r3->rows[k].sig[LW_DT_YAW], direct.yaw_sig_deg, 1e-9, 0);
     }
+    if (r3)
+        check_bound_every_row("two H_s nodes", r3);
     lw_downtime_result_free(&r3);
     lw_climate_free(&c3);
     /* the open sea (L_b 0: the incident wave and its coast image, analytic parts) at a node */
@@ -503,6 +712,7 @@ static void test_rows_between_nodes(void)
             CHECK_CLOSE(what, r->rows[i].sig[d], direct[d], tol[d], 0);
         }
     }
+    check_bound_every_row("rows between the nodes", r);
     lw_terminal_hull_free(&hull);
     lw_downtime_result_free(&r);
     lw_climate_free(&cl);
@@ -516,6 +726,7 @@ int main(void)
     test_climate_reader();
     test_pianc_table();
     test_expected_max_monte_carlo();
+    test_load_statistics();
     test_one_row_equals_terminal();
     test_rows_between_nodes();
     return lw_test_finish("test_downtime");
