@@ -66,6 +66,14 @@ got=$(awk -F, 'NR==2{print $3}' "$d/downtime_target.csv" 2>/dev/null)
 if [ "$(head -n 1 "$d/downtime_target.csv" 2>/dev/null)" = "shore,target_pct,breakwater_length,crest_height,downtime_pct,met" ]; then ok; else bad "downtime_target.csv header"; fi
 if [ -z "$want" ]; then want=nan; fi
 if [ "$got" = "$want" ]; then ok; else bad "target layout L_b '$got', expected '$want'"; fi
+# the loads: long-crested climate, so every row's line and fender loads are response statistics
+# of their own transfer functions (load_statistics = response), with sigma written, and the
+# summary says which model the loads used
+n=$(awk -F, 'NR==1{for(i=1;i<=NF;i++) {if($i=="load_statistics") c=i; if($i=="tension_sd") t=i}; next}
+    c && t && $c=="response" && $t > 0 {k++} END{print k+0}' "$d/downtime_by_sea_state.csv")
+if [ "$n" = 8 ]; then ok; else bad "downtime_by_sea_state.csv: $n rows with load_statistics response and tension_sd > 0, expected 8"; fi
+if grep -q "line and fender loads are response statistics" "$d/summary.md" 2>/dev/null; then ok; else
+    bad "summary.md does not say the loads are response statistics"; fi
 for f in downtime.csv downtime_by_sea_state.csv downtime_layouts.csv downtime_target.csv; do
     if grep -qF -- "- \`$f\`" "$d/summary.md" 2>/dev/null; then ok; else bad "summary.md does not list $f"; fi
 done
