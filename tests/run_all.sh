@@ -37,14 +37,16 @@ run_suite() { # $1 = build dir, rest = meson setup options
 echo "== release build (build/)"
 run_suite build --buildtype=release
 # valgrind (memcheck, definite leaks are errors) on the release build: the tests whose run
-# under valgrind stays short (the rest are covered by the sanitizer build below)
+# under valgrind stays short (the rest are covered by the sanitizer build below, with
+# LeakSanitizer; alloc_failure left this list when its sweep grew to the FEM and terminal runs,
+# 37 s natively, most of an hour under memcheck)
 if command -v valgrind >/dev/null 2>&1 && [ -f build/build.ninja ]; then
     echo "== valgrind (memcheck) on a subset of the release tests"
     meson test -C build --no-rebuild --print-errorlogs --num-processes "$(nproc)" \
         --timeout-multiplier 10 \
         --wrap='valgrind --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite -q' \
         dispersion mesh_gmsh catenary mooring mooring_output test_body test_motion sommerfeld \
-        wavefield_formulas alloc_failure || true
+        wavefield_formulas || true
     log=build/meson-logs/testlog-valgrind.json # meson names the log after the wrapper
     if [ -f "$log" ]; then
         passed=$((passed + $(grep -c '"result": "OK"' "$log" || true)))
