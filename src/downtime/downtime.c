@@ -217,6 +217,24 @@ void lw_dt_load_statistics(const lw_dt_response *r, const double g[3], double *s
     *tz = v > 0 && m2 > 0 ? 2 * M_PI * sqrt(v / m2) : 0.0;
 }
 
+/* A load's standard deviation for the row, and its expected-maximum factor in *fac: from the
+ * motions' covariances when the row has them (its own T_z), else the bound
+ * sum_j |g_j| sigma_j (sq[j] the motions' sigma) with the wave spectrum's factor fac_bound. */
+static double load_sigma(const lw_dt_response *r, const double g[3], const double sq[3],
+                         double fac_bound, double duration_s, double *fac)
+{
+    double s = 0;
+    *fac = fac_bound;
+    if (r->has_cov) {
+        double tz;
+        lw_dt_load_statistics(r, g, &s, &tz);
+        *fac = lw_dt_expected_max_factor(tz > 0 ? duration_s / tz : 2.0);
+    } else
+        for (int j = 0; j < 3; ++j)
+            s += fabs(g[j]) * sq[j];
+    return s;
+}
+
 void lw_dt_evaluate(const lw_dt_criteria *crit, const lw_dt_loads *loads, double duration_s,
                     const lw_dt_response *r, lw_dt_row_result *out)
 {
@@ -246,14 +264,7 @@ void lw_dt_evaluate(const lw_dt_criteria *crit, const lw_dt_loads *loads, double
     out->loads_bound = !r->has_cov;
     out->tension_max = 0;
     for (int i = 0; i < loads->n_lines; ++i) {
-        double s = 0, fac = fac_bound;
-        if (r->has_cov) {
-            double tz;
-            lw_dt_load_statistics(r, loads->line_grad[i], &s, &tz);
-            fac = lw_dt_expected_max_factor(tz > 0 ? duration_s / tz : 2.0);
-        } else
-            for (int j = 0; j < 3; ++j)
-                s += fabs(loads->line_grad[i][j]) * sq[j];
+        double fac, s = load_sigma(r, loads->line_grad[i], sq, fac_bound, duration_s, &fac);
         out->line_sigma[i] = s;
         double tmax = loads->line_t0[i] + fac * s;
         if (tmax > out->tension_max) {
@@ -265,14 +276,7 @@ void lw_dt_evaluate(const lw_dt_criteria *crit, const lw_dt_loads *loads, double
     out->fender_max = 0;
     out->contact_loss = 0;
     for (int f = 0; f < loads->n_fenders; ++f) {
-        double s = 0, fac = fac_bound;
-        if (r->has_cov) {
-            double tz;
-            lw_dt_load_statistics(r, loads->fender_grad[f], &s, &tz);
-            fac = lw_dt_expected_max_factor(tz > 0 ? duration_s / tz : 2.0);
-        } else
-            for (int j = 0; j < 3; ++j)
-                s += fabs(loads->fender_grad[f][j]) * sq[j];
+        double fac, s = load_sigma(r, loads->fender_grad[f], sq, fac_bound, duration_s, &fac);
         out->fender_sigma[f] = s;
         double fmaxv = loads->fender_p0 + fac * s;
         if (fmaxv > out->fender_max) {

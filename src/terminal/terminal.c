@@ -801,6 +801,26 @@ static int check_coefficients(const lw_wf_coefficients *lay, const lw_wf_coeffic
     return LW_OK;
 }
 
+/* Point t of the fine difference-frequency grid mu = dom/2 + (t + 1/2) dmu over the lines
+ * n = 1 .. n_lines (spacing dom), and its hat weights: the value there is
+ * (1 - wgt) line n0 + wgt line n1 (held at the end lines). */
+static double lf_fine_point(int t, double dom, double dmu, int n_lines, int *n0, int *n1,
+                            double *wgt)
+{
+    double mu = 0.5 * dom + (t + 0.5) * dmu;
+    double u = mu / dom;
+    int lo = (int)floor(u);
+    double w = u - lo;
+    if (lo < 1)
+        lo = 1, w = 0;
+    *n1 = lo + 1 <= n_lines ? lo + 1 : n_lines;
+    if (lo > n_lines)
+        lo = n_lines;
+    *n0 = lo;
+    *wgt = w;
+    return mu;
+}
+
 static int group_layout(const layout_group *g, const double stiffness[3][3], double crest,
                         const lw_terminal_shore *shore, lw_terminal_row *row, double *spectra,
                         lw_error *err)
@@ -1069,15 +1089,8 @@ static int group_layout(const layout_group *g, const double stiffness[3][3], dou
         int n_fine = LF_POINTS_PER_LINE * n_lines;
         double dmu = n_lines * dom / n_fine;
         for (int t = 0; t < n_fine; ++t) {
-            double mu = 0.5 * dom + (t + 0.5) * dmu;
-            double u = mu / dom;
-            int n0 = (int)floor(u);
-            double wgt = u - n0;
-            if (n0 < 1)
-                n0 = 1, wgt = 0;
-            int n1_ = n0 + 1 <= n_lines ? n0 + 1 : n_lines;
-            if (n0 > n_lines)
-                n0 = n_lines;
+            int n0, n1_;
+            double wgt, mu = lf_fine_point(t, dom, dmu, n_lines, &n0, &n1_, &wgt);
             double complex S[6][6];
             for (int r = 0; r < 6; ++r)
                 for (int c = 0; c < 6; ++c) {
@@ -1882,15 +1895,8 @@ static int transfer_node(lw_terminal_tf *t, const double stiffness[3][3],
     int n_lines = n - 1, n_fine = LF_POINTS_PER_LINE * n_lines;
     double dmu = n_lines * dom / n_fine;
     for (int tt = 0; tt < n_fine; ++tt) {
-        double mu = 0.5 * dom + (tt + 0.5) * dmu;
-        double u = mu / dom;
-        int n0 = (int)floor(u);
-        double wgt = u - n0;
-        if (n0 < 1)
-            n0 = 1, wgt = 0;
-        int n1_ = n0 + 1 <= n_lines ? n0 + 1 : n_lines;
-        if (n0 > n_lines)
-            n0 = n_lines;
+        int n0, n1_;
+        double wgt, mu = lf_fine_point(tt, dom, dmu, n_lines, &n0, &n1_, &wgt);
         double complex H[6][6];
         for (int c = 0; c < 6; ++c) {
             double complex e[6] = {0, 0, 0, 0, 0, 0}, col[6];
