@@ -178,7 +178,7 @@ static const char downtime_help[] =
     "            spectrum: pierson_moskowitz | jonswap, gamma: 3.3, spreading_s_max: 0,\n"
     "            direction_bins: 9}\n"
     "  downtime: {duration_h: 3, target_pct: %, ship_type: gas_carrier | oil_tanker | none,\n"
-    "             reference_hs: m, tp_nodes: 4, hs_nodes: 1,\n"
+    "             reference_hs: m, tp_nodes: 4 (spread climates), hs_nodes: 4,\n"
     "             limits: {surge_peak_to_peak_m | surge_amplitude_m, ... yaw_peak_to_peak_deg},\n"
     "             loads: {tail_mbl_fraction: 0.5, wire_mbl: N, wire_mbl_fraction: 0.55,\n"
     "                     fender_rated_reaction: N}}\n";
