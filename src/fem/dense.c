@@ -1,6 +1,7 @@
 /* dense.c: LAPACKE wrappers for the complex symmetric kept system, and its real part with
  * the Woodbury update of the DtN condition's propagating modes (see dense.h). */
 #include "dense.h"
+#include "hydro_types.h" /* CMPLX for clang */
 
 #include <math.h>
 #include <string.h>
