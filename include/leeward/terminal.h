@@ -361,6 +361,14 @@ typedef struct lw_terminal_moments {
 int lw_terminal_transfer_eval(const lw_terminal_tf *t, const double *amp, int first,
                               int last, double hs, double tp, lw_terminal_moments *out,
                               lw_error *err);
+/* The first-order complex motions of one sea state, as lw_terminal_transfer_eval's
+ * first-order sums use them (issue 17: the downtime's covariances checked independently):
+ * the row is the weighted sum over (at most) two nodes, weight[e] (0 for an unused node), and
+ * x[(e * n + j) * 6 + d] = amp_j xi_d(omega_j) of node e in bin j (m; roll, pitch, yaw rad)
+ * after the row's roll linearisation, zero outside [first, last); x holds 2 * n * 6. */
+int lw_terminal_transfer_motions(const lw_terminal_tf *t, const double *amp, int first,
+                                 int last, double hs, double tp, double weight[2],
+                                 double complex *x, lw_error *err);
 /* The warning flags of the nodes' runs (first order and long waves). */
 unsigned lw_terminal_transfer_flags(const lw_terminal_tf *t);
 

@@ -1665,7 +1665,8 @@ static void open_part(double k, double theta, double x, double y, int part, lw_l
  * motions and the converged roll_linear, roll_equivalent */
 static int roll_solve(const lw_terminal_tf *t, const double complex *xi0c, const double *amp,
                       int first, int last, double var[6], double m2[6], double cross[3],
-                      double cross2[3], double *lin_out, double *eq_out, lw_error *err)
+                      double cross2[3], double *lin_out, double *eq_out,
+                      double complex *x_out, lw_error *err)
 {
     lw_lin_iteration it;
     lw_lin_iteration_init(&it, 1, NULL, 0, 0);
@@ -1709,6 +1710,8 @@ static int roll_solve(const lw_terminal_tf *t, const double complex *xi0c, const
             double sc = d >= 3 ? deg : 1.0;
             double v = 0.5 * creal(x * conj(x)) * sc * sc;
             xs[d] = x;
+            if (x_out) /* lw_terminal_transfer_motions: the very x the sums below use */
+                x_out[6 * j + d] = x;
             var[d] += v;
             m2[d] += v * om * om;
         }
@@ -1828,7 +1831,7 @@ static int transfer_node(lw_terminal_tf *t, const double stiffness[3][3],
         combine_parts(t, k, T, kr, 0, n, xi0c);
         double cross_unused[3], cross2_unused[3];
         status = roll_solve(t, xi0c, amp, first, last, var, m2, cross_unused, cross2_unused,
-                            &mm.roll_linear, &mm.roll_equivalent, err);
+                            &mm.roll_linear, &mm.roll_equivalent, NULL, err);
         if (status < 0)
             goto done;
     }
@@ -2112,7 +2115,7 @@ int lw_terminal_transfer_eval(const lw_terminal_tf *t, const double *amp, int fi
         int k = e ? kb : ka;
         double var[6], m2[6], cr[3], cr2[3], lin, eq;
         combine_parts(t, k, c.transmission, c.coast_reflection, first, last, buf);
-        status = roll_solve(t, buf, amp, first, last, var, m2, cr, cr2, &lin, &eq, err);
+        status = roll_solve(t, buf, amp, first, last, var, m2, cr, cr2, &lin, &eq, NULL, err);
         if (status < 0)
             break;
         double lf[TF_R_STRIDE] = {0};
@@ -2141,5 +2144,40 @@ int lw_terminal_transfer_eval(const lw_terminal_tf *t, const double *amp, int fi
     }
     if (buf != xi0c)
         lw_free(buf);
+    return status;
+}
+
+int lw_terminal_transfer_motions(const lw_terminal_tf *t, const double *amp, int first,
+                                 int last, double hs, double tp, double weight[2],
+                                 double complex *x, lw_error *err)
+{
+    weight[0] = weight[1] = 0;
+    memset(x, 0, (size_t)2 * t->n * 6 * sizeof *x);
+    if (first >= last)
+        return LW_OK;
+    /* the same node bracket, field combination and roll linearisation as
+     * lw_terminal_transfer_eval's first-order part */
+    lw_wf_coefficients c;
+    LW_TRY(lw_wavefield_coefficients(t->coef.wf, t->omega[first], t->theta, hs, tp, 0, &c, err));
+    int ka, kb;
+    double wk = node_bracket(t, t->open_sea ? c.coast_reflection : creal(c.transmission), hs, &ka,
+                             &kb);
+    double complex *buf = lw_malloc((size_t)t->n * 6 * sizeof *buf);
+    if (!buf)
+        return lw_fail(err, LW_ENOMEM, "terminal motions: out of memory");
+    int status = LW_OK;
+    for (int e = 0; e < 2; ++e) {
+        double we = e ? wk : 1.0 - wk;
+        if (!(we > 0))
+            continue;
+        double var[6], m2[6], cr[3], cr2[3], lin, eq;
+        combine_parts(t, e ? kb : ka, c.transmission, c.coast_reflection, first, last, buf);
+        status = roll_solve(t, buf, amp, first, last, var, m2, cr, cr2, &lin, &eq,
+                            x + (size_t)e * t->n * 6, err);
+        if (status < 0)
+            break;
+        weight[e] = we;
+    }
+    lw_free(buf);
     return status;
 }

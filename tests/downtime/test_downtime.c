@@ -484,6 +484,65 @@ static void check_bound_every_row(const char *what, const lw_downtime_result *r)
     CHECK(msg, bad == 0 && n > 0);
 }
 
+/* The first-order covariances of the horizontal motions (lw_terminal_moments.cross1 and
+ * cross2_1) against the test's own sums over the transfer set's complex motions per bin
+ * (lw_terminal_transfer_motions): C_ab = sum_e w_e sum_j Re(x_a conj(x_b)) / 2 over the nodes
+ * e the row interpolates between, and with omega_j^2 (omega_j = 2 pi (f_lo + (j + 1/2) df),
+ * the grid's bin centres) for the second moments; to 1e-9 of sqrt(C_aa C_bb).  The pairs
+ * are named here by their modes (surge 0, sway 1, yaw 5) and read from the documented
+ * fields, so a swapped pair or a sign error in the terminal's cross terms shows.  The auto
+ * terms from the same motions must equal var1 (deg^2 for yaw): the motions are those the
+ * variances use. */
+static void check_first_order_covariances(const char *what, const lw_terminal_tf *tf,
+                                          const double *amp, int first, int last, double hs,
+                                          double tp, int n, double f_lo, double df,
+                                          const lw_terminal_moments *mo)
+{
+    lw_error err;
+    double w[2];
+    double complex *x = lw_malloc((size_t)2 * n * 6 * sizeof *x);
+    int ok = x && lw_terminal_transfer_motions(tf, amp, first, last, hs, tp, w, x, &err) == 0;
+    CHECK("first-order motions of the row", ok);
+    if (!ok) {
+        lw_free(x);
+        return;
+    }
+    double C[6][6] = {{0}}, C2[6][6] = {{0}};
+    for (int e = 0; e < 2; ++e)
+        for (int j = 0; j < n; ++j) {
+            double om = 2.0 * M_PI * (f_lo + (j + 0.5) * df);
+            const double complex *xj = x + ((size_t)e * n + j) * 6;
+            for (int a = 0; a < 6; ++a)
+                for (int b = 0; b < 6; ++b) {
+                    double v = w[e] * 0.5 * creal(xj[a] * conj(xj[b]));
+                    C[a][b] += v;
+                    C2[a][b] += v * om * om;
+                }
+        }
+    const double deg = 180.0 / M_PI;
+    char msg[160];
+    for (int d = 0; d < 6; ++d) {
+        double sc = d >= 3 ? deg * deg : 1.0;
+        snprintf(msg, sizeof msg, "%s: var1[%d] = sum Re(x conj x)/2 of the motions", what, d);
+        CHECK_CLOSE(msg, mo->var1[d], C[d][d] * sc, 1e-9, 0);
+    }
+    static const struct { int a, b; const char *name; } pair[3] = {
+        {0, 1, "surge-sway"}, {0, 5, "surge-yaw"}, {1, 5, "sway-yaw"}};
+    const double got[3] = {mo->cross1[0], mo->cross1[1], mo->cross1[2]};
+    const double got2[3] = {mo->cross2_1[0], mo->cross2_1[1], mo->cross2_1[2]};
+    for (int c = 0; c < 3; ++c) {
+        int a = pair[c].a, b = pair[c].b;
+        snprintf(msg, sizeof msg, "%s: first-order covariance %s = sum Re(x_a conj x_b)/2", what,
+                 pair[c].name);
+        CHECK_CLOSE(msg, got[c], C[a][b], 0, 1e-9 * sqrt(C[a][a] * C[b][b]));
+        snprintf(msg, sizeof msg, "%s: its second moment %s (omega^2)", what, pair[c].name);
+        CHECK_CLOSE(msg, got2[c], C2[a][b], 0, 1e-9 * sqrt(C2[a][a] * C2[b][b]));
+        printf("  %s: %s correlation %.4f (first order)\n", what, pair[c].name,
+               C[a][b] / sqrt(C[a][a] * C[b][b]));
+    }
+    lw_free(x);
+}
+
 static void test_one_row_equals_terminal(void)
 {
     lw_terminal_params p;
@@ -553,6 +612,9 @@ static void test_one_row_equals_terminal(void)
                                                &first, &last, &err) == 0 &&
              lw_terminal_transfer_eval(tf, amp, first, last, 2.5, 13, &mo, &err) == 0;
         CHECK("moments of the row", ok);
+        if (ok)
+            check_first_order_covariances("one row", tf, amp, first, last, 2.5, 13, r->grid_n,
+                                          r->grid_f_lo, r->grid_df, &mo);
         const double rad = M_PI / 180.0;
         double C[3][3] = {{mo.var1[0] + mo.varlf[0], mo.cross1[0] + mo.crosslf[0], mo.cross1[1] + mo.crosslf[1]},
                           {0, mo.var1[1] + mo.varlf[1], mo.cross1[2] + mo.crosslf[2]},
@@ -714,6 +776,39 @@ static void test_rows_between_nodes(void)
         }
     }
     check_bound_every_row("rows between the nodes", r);
+    /* a row between two nodes (its covariances the weighted sum of both nodes'): the
+     * first-order cross terms against the test's own sums over the motions */
+    {
+        lw_terminal_group *g = NULL;
+        lw_terminal_tf *tf = NULL;
+        const double node_hs[2] = {1.0, 3.5}, node_tp[2] = {9, 13};
+        int ok = hull && lw_terminal_group_create(&p, hull, 800, 1, 45.0, r->grid_n, r->grid_f_lo,
+                                                  r->grid_df, &g, &err) == 0 &&
+                 lw_terminal_transfer_create(g, (const double (*)[3])K, 1, &p.shores[0], 2,
+                                             node_hs, node_tp, &tf, &err) == 0;
+        CHECK("two-node transfer set", ok);
+        double amp[LW_DT_MAX_GRID], w[2] = {0, 0};
+        int first = 0, last = 0;
+        lw_sea_state sea = p.sea;
+        sea.hs = 1.8;
+        sea.tp = 11.5;
+        lw_terminal_moments mo;
+        double complex *x = lw_malloc((size_t)2 * r->grid_n * 6 * sizeof *x);
+        ok = ok && x &&
+             lw_terminal_grid_amplitudes(&sea, r->grid_n, r->grid_f_lo, r->grid_df, amp, &first,
+                                         &last, &err) == 0 &&
+             lw_terminal_transfer_eval(tf, amp, first, last, 1.8, 11.5, &mo, &err) == 0 &&
+             lw_terminal_transfer_motions(tf, amp, first, last, 1.8, 11.5, w, x, &err) == 0;
+        CHECK("moments of the row between the nodes", ok);
+        printf("  row between the nodes: node weights %.4f %.4f\n", w[0], w[1]);
+        CHECK("the row takes both nodes", w[0] > 0 && w[1] > 0 && fabs(w[0] + w[1] - 1) < 1e-12);
+        if (ok)
+            check_first_order_covariances("row between the nodes", tf, amp, first, last, 1.8,
+                                          11.5, r->grid_n, r->grid_f_lo, r->grid_df, &mo);
+        lw_free(x);
+        lw_terminal_transfer_free(&tf);
+        lw_terminal_group_free(&g);
+    }
     lw_terminal_hull_free(&hull);
     lw_downtime_result_free(&r);
     lw_climate_free(&cl);
