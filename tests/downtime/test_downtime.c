@@ -4,7 +4,8 @@
  * bimodal (first-order + low-frequency) Gaussian process against a Monte Carlo of the process
  * in the time domain; the line-tension gradients against finite differences of the terminal's
  * nonlinear line law; the climate reader's validation (file:line messages); the embedded PIANC
- * table against the data file; and a one-row climate against the terminal's own statistics. */
+ * table against the data file; a one-row climate against the terminal's own statistics; and the
+ * first-order motion covariances against the test's own sums over the per-bin complex motions. */
 #include <complex.h>
 #include <math.h>
 #include <stdint.h>
