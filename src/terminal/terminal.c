@@ -801,6 +801,29 @@ static int check_coefficients(const lw_wf_coefficients *lay, const lw_wf_coeffic
     return LW_OK;
 }
 
+/* Newman's slow-drift pair force of components j and q on the strips (sway Q[1] and yaw
+ * Q[5] added): per strip the local waves split into their +y and -y travelling parts
+ * (across-ship wavenumber fractions kyr), times the strip's drift coefficient at the mean
+ * frequency; scale carries the pair's amplitudes (2 a_j a_q, or 2 per unit amplitudes). */
+static void newman_strip_forces(const lw_terminal_hull *hull, int ns, const double *kyr,
+                                const lw_local_wave *wf1, int j, int q, double om_mean,
+                                double k_mean, double kj, double kq, double scale,
+                                double complex *Q)
+{
+    for (int i = 0; i < ns; ++i) {
+        double sj = kyr[(size_t)j * ns + i], sq = kyr[(size_t)q * ns + i];
+        double D = lw_terminal_drift_coefficient(hull, i, om_mean, k_mean, k_mean * sqrt(sj * sq));
+        const lw_local_wave *a = &wf1[(size_t)j * ns + i], *b = &wf1[(size_t)q * ns + i];
+        double complex am = 0.5 * (a->eta - a->eta_y / (I * kj * sj));
+        double complex ap = 0.5 * (a->eta + a->eta_y / (I * kj * sj));
+        double complex bm = 0.5 * (b->eta - b->eta_y / (I * kq * sq));
+        double complex bp = 0.5 * (b->eta + b->eta_y / (I * kq * sq));
+        double complex fy = scale * D * (-am * conj(bm) + ap * conj(bp)) * hull->dx[i];
+        Q[1] += fy;
+        Q[5] += hull->x[i] * fy;
+    }
+}
+
 /* Point t of the fine difference-frequency grid mu = dom/2 + (t + 1/2) dmu over the lines
  * n = 1 .. n_lines (spacing dom), and its hat weights: the value there is
  * (1 - wgt) line n0 + wgt line n1 (held at the end lines). */
@@ -1049,19 +1072,7 @@ static int group_layout(const layout_group *g, const double stiffness[3][3], dou
                 double kj = lw_wavenumber(comps->omega[j], w->depth, w->gravity);
                 double kq = lw_wavenumber(comps->omega[q], w->depth, w->gravity);
                 double scale = 2.0 * comps->amplitude[j] * comps->amplitude[q];
-                for (int i = 0; i < ns; ++i) {
-                    double sj = kyr[(size_t)j * ns + i], sq = kyr[(size_t)q * ns + i];
-                    double D = lw_terminal_drift_coefficient(hull, i, om_mean, k_mean,
-                                                             k_mean * sqrt(sj * sq));
-                    const lw_local_wave *a = &wf1[(size_t)j * ns + i], *b = &wf1[(size_t)q * ns + i];
-                    double complex am = 0.5 * (a->eta - a->eta_y / (I * kj * sj));
-                    double complex ap = 0.5 * (a->eta + a->eta_y / (I * kj * sj));
-                    double complex bm = 0.5 * (b->eta - b->eta_y / (I * kq * sq));
-                    double complex bp = 0.5 * (b->eta + b->eta_y / (I * kq * sq));
-                    double complex fy = scale * D * (-am * conj(bm) + ap * conj(bp)) * hull->dx[i];
-                    Q[1] += fy;
-                    Q[5] += hull->x[i] * fy;
-                }
+                newman_strip_forces(hull, ns, kyr, wf1, j, q, om_mean, k_mean, kj, kq, scale, Q);
             }
         /* plus the long wave of the same pair (coherent) */
         for (int m = 0; m < nl; ++m) {
@@ -1867,19 +1878,7 @@ static int transfer_node(lw_terminal_tf *t, const double stiffness[3][3],
             double k_mean = lw_wavenumber(om_mean, w->depth, w->gravity);
             double kj = lw_wavenumber(comps->omega[j], w->depth, w->gravity);
             double kq = lw_wavenumber(comps->omega[q], w->depth, w->gravity);
-            double scale = 2.0;
-            for (int i = 0; i < ns; ++i) {
-                double sj = kyr[(size_t)j * ns + i], sq = kyr[(size_t)q * ns + i];
-                double D = lw_terminal_drift_coefficient(hull, i, om_mean, k_mean, k_mean * sqrt(sj * sq));
-                const lw_local_wave *a = &wf1[(size_t)j * ns + i], *b = &wf1[(size_t)q * ns + i];
-                double complex am = 0.5 * (a->eta - a->eta_y / (I * kj * sj));
-                double complex ap = 0.5 * (a->eta + a->eta_y / (I * kj * sj));
-                double complex bm = 0.5 * (b->eta - b->eta_y / (I * kq * sq));
-                double complex bp = 0.5 * (b->eta + b->eta_y / (I * kq * sq));
-                double complex fy = scale * D * (-am * conj(bm) + ap * conj(bp)) * hull->dx[i];
-                Qp[1] += fy;
-                Qp[5] += hull->x[i] * fy;
-            }
+            newman_strip_forces(hull, ns, kyr, wf1, j, q, om_mean, k_mean, kj, kq, 2.0, Qp);
         }
     for (int m = 0; m < nl; ++m) {
         int s = g->long_slot[m];
