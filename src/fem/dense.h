@@ -4,6 +4,7 @@
 #ifndef LW_DENSE_H
 #define LW_DENSE_H
 
+#include "hydro_fem.h" /* lw_dense_single_threaded_blas (dense.c) is declared there: public */
 #include <complex.h>
 
 #include "lw_error.h"
@@ -62,9 +63,5 @@ double lw_dense_lowrank_residual(int n, const double *a, int p, const double *u,
 void lw_dense_real_gemm(int transpose_a, int m, int n, int k, double alpha, const double *a,
                         int lda, const double *b, int ldb, double beta, double *c, int ldc);
 
-/* The kept systems are small (a few hundred): parallelism comes from the frequency
- * sweep, so OpenBLAS is asked to run single-threaded (a process-wide setting; without it
- * each sweep thread's BLAS call would start threads of its own and oversubscribe). */
-void lw_dense_single_threaded_blas(void);
 
 #endif
