@@ -544,20 +544,28 @@ static void check_first_order_covariances(const char *what, const lw_terminal_tf
     lw_free(x);
 }
 
+/* One layout (L_b 800 m, crest R_c, one shore) on a coarse 12-frequency hull table, the
+ * PIANC gas-carrier criteria: the set-up of the tests against direct terminal runs. */
+static void one_layout_params(lw_terminal_params *p, lw_downtime_params *dp, double crest,
+                              int threads)
+{
+    lw_terminal_params_defaults(p);
+    p->n_hydro_frequencies = 12;
+    p->hydro_f_min = 0.02;
+    p->hydro_f_max = 0.24;
+    p->n_lengths = 1, p->lengths[0] = 800;
+    p->n_crests = 1, p->crests[0] = crest;
+    p->n_shores = 1;
+    p->threads = threads;
+    lw_downtime_params_defaults(dp);
+    lw_motion_criteria_from_table(lw_pianc_1995_table, "pianc", "gas_carrier", &dp->motions, NULL);
+}
+
 static void test_one_row_equals_terminal(void)
 {
     lw_terminal_params p;
-    lw_terminal_params_defaults(&p);
-    p.n_hydro_frequencies = 12;
-    p.hydro_f_min = 0.02;
-    p.hydro_f_max = 0.24;
-    p.n_lengths = 1, p.lengths[0] = 800;
-    p.n_crests = 1, p.crests[0] = 2;
-    p.n_shores = 1;
-    p.threads = 1;
     lw_downtime_params dp;
-    lw_downtime_params_defaults(&dp);
-    lw_motion_criteria_from_table(lw_pianc_1995_table, "pianc", "gas_carrier", &dp.motions, NULL);
+    one_layout_params(&p, &dp, 2, 1);
     dp.reference_hs = 2.5;
     lw_error err;
     const char *one = "hs_m,tp_s,direction_deg,probability\n2.5,13,-45,1\n";
@@ -720,17 +728,8 @@ static void test_one_row_equals_terminal(void)
 static void test_rows_between_nodes(void)
 {
     lw_terminal_params p;
-    lw_terminal_params_defaults(&p);
-    p.n_hydro_frequencies = 12;
-    p.hydro_f_min = 0.02;
-    p.hydro_f_max = 0.24;
-    p.n_lengths = 1, p.lengths[0] = 800;
-    p.n_crests = 1, p.crests[0] = 1;
-    p.n_shores = 1;
-    p.threads = 2;
     lw_downtime_params dp;
-    lw_downtime_params_defaults(&dp);
-    lw_motion_criteria_from_table(lw_pianc_1995_table, "pianc", "gas_carrier", &dp.motions, NULL);
+    one_layout_params(&p, &dp, 1, 2);
     dp.hs_nodes = 2;
     lw_error err;
     const char *text = "hs_m,tp_s,direction_deg,probability\n1.0,9,-45,0.3\n3.5,13,-45,0.3\n"
